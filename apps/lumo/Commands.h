@@ -1,0 +1,15 @@
+// Each subcommand registers itself on the CLI11 app and fills its own options struct; running
+// it is a call into the libraries. No globals: the options live as long as the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace lumo::app {
+
+// Subcommands hold their options in objects owned by `app` (via callbacks capturing a
+// shared_ptr), so main only wires them up.
+void addHdrCommands(CLI::App& app);     // lumo hdr info | convert
+void addCompareCommand(CLI::App& app);  // lumo compare
+void addDemoCommand(CLI::App& app);     // lumo demo
+
+}  // namespace lumo::app

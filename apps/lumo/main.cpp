@@ -1,0 +1,27 @@
+// lumo: the command line over the libraries. Errors in the user's input print on stderr and
+// exit 1; usage errors exit 2.
+#include <cstdio>
+#include <exception>
+
+#include "Commands.h"
+#include "lumo/core/Error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"lumo: HDR image-based lighting renderer and VRML/X3D browser"};
+    app.require_subcommand(1);
+    lumo::app::addHdrCommands(app);
+    lumo::app::addCompareCommand(app);
+    lumo::app::addDemoCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    } catch (const lumo::Error& e) {
+        std::fprintf(stderr, "lumo: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lumo: internal error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

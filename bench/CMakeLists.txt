@@ -1,0 +1,14 @@
+# Benchmarks (Google Benchmark) and peer comparisons; run them with ./run bench.
+find_package(benchmark REQUIRED)
+add_executable(bench_rgbe_decode bench_rgbe_decode.cpp)
+target_link_libraries(bench_rgbe_decode PRIVATE lumo::image benchmark::benchmark lumo_options)
+# OpenImageIO (scripts/install-deps --bench). Found by hand: Debian's CMake config for it names
+# OpenCV include folders that exist only when libopencv-dev is installed.
+find_library(OIIO_LIBRARY OpenImageIO)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util)
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h)
+if(OIIO_LIBRARY AND OIIO_UTIL_LIBRARY AND OIIO_INCLUDE_DIR)
+    target_include_directories(bench_rgbe_decode SYSTEM PRIVATE ${OIIO_INCLUDE_DIR})
+    target_link_libraries(bench_rgbe_decode PRIVATE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+    target_compile_definitions(bench_rgbe_decode PRIVATE LUMO_HAVE_OIIO=1)
+endif()

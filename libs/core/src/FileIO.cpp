@@ -1,0 +1,80 @@
+#include "lumo/core/FileIO.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "lumo/core/Error.h"
+
+namespace lumo {
+namespace {
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+
+std::string systemMessage() { return std::strerror(errno); }
+
+}  // namespace
+
+std::vector<std::uint8_t> readFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error({path.string()}, "is a folder, expected a file");
+    FilePtr file(std::fopen(path.c_str(), "rb"));
+    if (!file) throw Error({path.string()}, "cannot open: " + systemMessage());
+    if (std::fseek(file.get(), 0, SEEK_END) != 0)
+        throw Error({path.string()}, "cannot seek: " + systemMessage());
+    const long size = std::ftell(file.get());
+    if (size < 0) throw Error({path.string()}, "cannot tell size: " + systemMessage());
+    if (static_cast<std::uint64_t>(size) > maxBytes)
+        throw Error({path.string()}, "file is " + std::to_string(size) +
+                                         " bytes, more than the limit of " +
+                                         std::to_string(maxBytes));
+    std::rewind(file.get());
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    if (!bytes.empty() && std::fread(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
+        throw Error({path.string()}, "cannot read: " + systemMessage());
+    return bytes;
+}
+
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(const std::filesystem::path&)>& write) {
+    static std::atomic<unsigned> counter{0};
+    std::filesystem::path temporary = path;
+    temporary.replace_filename("." + path.filename().string() + ".lumo-tmp-" +
+                               std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    try {
+        write(temporary);
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw;
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error({path.string()}, "cannot write: " + ec.message());
+    }
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const void* data, std::size_t size) {
+    writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+        FilePtr file(std::fopen(temporary.c_str(), "wb"));
+        if (!file) throw Error({path.string()}, "cannot create: " + systemMessage());
+        if (size > 0 && std::fwrite(data, 1, size, file.get()) != size)
+            throw Error({path.string()}, "cannot write: " + systemMessage());
+        if (std::fclose(file.release()) != 0)
+            throw Error({path.string()}, "cannot write: " + systemMessage());
+    });
+}
+
+}  // namespace lumo

@@ -1,0 +1,54 @@
+#include "lumo/core/FileIO.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "lumo/core/Error.h"
+
+namespace lumo {
+namespace {
+
+TEST(FileIO, WritesAtomicallyAndReadsBack) {
+    test::ScratchDir dir;
+    const std::string text = "hello";
+    writeFileAtomically(dir / "a.txt", text.data(), text.size());
+    const auto bytes = readFile(dir / "a.txt");
+    EXPECT_EQ(std::string(bytes.begin(), bytes.end()), text);
+    EXPECT_THAT(dir.files(), testing::ElementsAre("a.txt"));
+}
+
+TEST(FileIO, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
+    test::ScratchDir dir;
+    writeFileAtomically(dir / "a.txt", "old", 3);
+    EXPECT_THROW(writeFileAtomically(dir / "a.txt",
+                                     [](const std::filesystem::path& temporary) {
+                                         writeFileAtomically(temporary, "partial", 7);
+                                         throw Error("encoder failed");
+                                     }),
+                 Error);
+    EXPECT_THAT(dir.files(), testing::ElementsAre("a.txt"));
+    const auto bytes = readFile(dir / "a.txt");
+    EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "old");
+}
+
+TEST(FileIO, MissingFileNamesThePath) {
+    test::ScratchDir dir;
+    try {
+        readFile(dir / "missing.hdr");
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.location().file, (dir / "missing.hdr").string());
+        EXPECT_THAT(e.what(), testing::HasSubstr("cannot open"));
+    }
+}
+
+TEST(FileIO, RefusesFilesOverTheLimit) {
+    test::ScratchDir dir;
+    writeFileAtomically(dir / "big", "0123456789", 10);
+    EXPECT_THROW(readFile(dir / "big", 9), Error);
+    EXPECT_EQ(readFile(dir / "big", 10).size(), 10u);
+}
+
+}  // namespace
+}  // namespace lumo

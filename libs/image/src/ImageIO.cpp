@@ -1,0 +1,73 @@
+#include "lumo/image/ImageIO.h"
+
+#include "lumo/core/Error.h"
+#include "lumo/core/FileIO.h"
+#include "lumo/image/ExrCodec.h"
+#include "lumo/image/LdrCodec.h"
+#include "lumo/image/PfmCodec.h"
+#include "lumo/image/RgbeCodec.h"
+#include "lumo/image/TiffCodec.h"
+
+namespace lumo::image {
+
+Image decodeImage(std::span<const std::uint8_t> bytes, const std::string& name,
+                  const ReadOptions& options) {
+    if (bytes.empty()) throw Error({name}, "file is empty: expected an image");
+    ImageFormat format = formatFromContent(bytes);
+    if (format == ImageFormat::Unknown) format = formatFromExtension(name);
+    switch (format) {
+        case ImageFormat::Rgbe: return decodeRgbe(bytes, name, options);
+        case ImageFormat::Pfm: return decodePfm(bytes, name, options);
+        case ImageFormat::OpenExr: return decodeExr(bytes, name, options);
+        case ImageFormat::Tiff: return decodeTiff(bytes, name, options);
+        case ImageFormat::Png:
+        case ImageFormat::Jpeg:
+        case ImageFormat::Gif:
+        case ImageFormat::Bmp:
+        case ImageFormat::Pnm:
+        case ImageFormat::Tga: return decodeLdr(bytes, name, options);
+        case ImageFormat::Unknown: break;
+    }
+    throw Error({name}, "unknown image format: expected Radiance .hdr, .pfm, .exr, .tif, .png, "
+                        ".jpg, .gif, .bmp, .ppm/.pgm or .tga");
+}
+
+Image readImage(const std::filesystem::path& path, const ReadOptions& options) {
+    const std::vector<std::uint8_t> bytes = readFile(path);
+    return decodeImage(bytes, path.string(), options);
+}
+
+void writeImage(const std::filesystem::path& path, const Image& image,
+                const WriteOptions& options) {
+    if (image.empty()) throw Error({path.string()}, "cannot write an empty image");
+    const ImageFormat format = formatFromExtension(path);
+    switch (format) {
+        case ImageFormat::Rgbe: {
+            const auto bytes = encodeRgbe(image);
+            writeFileAtomically(path, bytes.data(), bytes.size());
+            return;
+        }
+        case ImageFormat::Pfm: {
+            const auto bytes = encodePfm(image);
+            writeFileAtomically(path, bytes.data(), bytes.size());
+            return;
+        }
+        case ImageFormat::OpenExr:
+            writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+                writeExr(temporary, image, options);
+            });
+            return;
+        case ImageFormat::Tiff:
+            writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+                writeTiff(temporary, image, options);
+            });
+            return;
+        case ImageFormat::Png:
+        case ImageFormat::Jpeg: writeLdr(path, image, options); return;
+        default: break;
+    }
+    throw Error({path.string()}, "cannot write this file type: expected the extension .hdr, "
+                                 ".pfm, .exr, .tif, .png or .jpg");
+}
+
+}  // namespace lumo::image
