@@ -22,7 +22,8 @@ std::string gFile;
 
 void setThroughput(benchmark::State& state) {
     const double bytes = static_cast<double>(std::filesystem::file_size(gFile));
-    state.counters["MB/s"] = benchmark::Counter(bytes / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["MB/s"] =
+        benchmark::Counter(bytes / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void lumoDecode(benchmark::State& state) {

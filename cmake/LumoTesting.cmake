@@ -1,15 +1,13 @@
 # lumo_test(NAME SOURCES... DEPS ...) : one GoogleTest executable per concept, discovered by CTest.
-# Tests find the shared corpus through LUMO_CORPUS (default: ../shared/corpus beside the checkout).
-set(LUMO_CORPUS_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/corpus")
+# Tests find the shared corpus through LUMO_CORPUS, else ../shared/corpus beside the checkout
+# (TestSupport.cpp).
 function(lumo_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} lumo_test_support GTest::gtest_main
         GTest::gmock lumo_options)
     set(labels ${ARG_LABELS})
-    gtest_discover_tests(${name}
-        PROPERTIES ENVIRONMENT "LUMO_DEFAULT_CORPUS=${LUMO_CORPUS_DEFAULT}" LABELS "${labels}"
-        DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # lumo_tests_in(DIR DEPS ...) : every DIR/*_test.cpp becomes its own test executable, named after

@@ -4,8 +4,8 @@
 #include <cstdint>
 
 #include "lumo/core/Error.h"
-#include "lumo/image/ImageIO.h"
 #include "lumo/image/ExrCodec.h"
+#include "lumo/image/ImageIO.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     lumo::image::ReadOptions options;

@@ -36,16 +36,17 @@ void runCompare(const CompareCliOptions& options) {
     if (!options.heatmap.empty()) {
         const auto metric = options.heatmapMetric == "absolute" ? image::HeatmapMetric::Absolute
                                                                 : image::HeatmapMetric::Relative;
-        const image::Image heat =
-            image::errorHeatmap(a, b, metric, options.heatmapMax, compare);
+        const image::Image heat = image::errorHeatmap(a, b, metric, options.heatmapMax, compare);
         // The heat map is already display-encoded: write it without tone mapping.
         image::WriteOptions write;
         write.toneMap.op = image::ToneMapOperator::Clamp;
         write.toneMap.transfer = image::TransferFunction::Linear;
         image::writeImage(options.heatmap, heat, write);
     }
-    std::printf("%s\n", options.json ? image::toJson(difference).c_str()
-                                     : image::toText(difference).c_str());
+    if (options.json)
+        std::printf("%s\n", image::toJson(difference).c_str());
+    else
+        std::fputs(image::toText(difference).c_str(), stdout);
 }
 
 }  // namespace
@@ -53,8 +54,9 @@ void runCompare(const CompareCliOptions& options) {
 void addCompareCommand(CLI::App& app) {
     auto options = std::make_shared<CompareCliOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "compare", "Error metrics of image A against reference B: RMSE, relative MSE, PSNR, max "
-                   "error, mean relative error, log-luminance correlation, best-fit scale");
+        "compare",
+        "Error metrics of image A against reference B: RMSE, relative MSE, PSNR, max "
+        "error, mean relative error, log-luminance correlation, best-fit scale");
     cmd->add_option("a", options->a, "Image to test")->required()->check(CLI::ExistingFile);
     cmd->add_option("b", options->b, "Reference image")->required()->check(CLI::ExistingFile);
     cmd->add_flag("--json", options->json, "Print JSON");

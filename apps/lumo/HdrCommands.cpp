@@ -7,10 +7,11 @@
 #include "Commands.h"
 #include "ToneMapOptions.h"
 #include "lumo/core/Error.h"
+#include "lumo/core/JsonWriter.h"
+#include "lumo/core/Progress.h"
 #include "lumo/image/ImageIO.h"
 #include "lumo/image/ImageOps.h"
 #include "lumo/image/ImageStatistics.h"
-#include "lumo/core/JsonWriter.h"
 
 namespace lumo::app {
 namespace {
@@ -22,9 +23,12 @@ struct InfoOptions {
 
 const char* envmapName(image::EnvmapKind kind) {
     switch (kind) {
-        case image::EnvmapKind::LatLong: return "latlong";
-        case image::EnvmapKind::Cube: return "cube";
-        case image::EnvmapKind::None: break;
+        case image::EnvmapKind::LatLong:
+            return "latlong";
+        case image::EnvmapKind::Cube:
+            return "cube";
+        case image::EnvmapKind::None:
+            break;
     }
     return "none";
 }
@@ -116,19 +120,25 @@ void runConvert(const ConvertOptions& options) {
     write.pngBits = options.pngBits;
     const auto outputFormat = image::formatFromExtension(options.output);
     if (outputFormat == image::ImageFormat::Unknown)
-        throw Error({options.output}, "cannot tell the output format from the extension: "
-                                      "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
+        throw Error({options.output},
+                    "cannot tell the output format from the extension: "
+                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
     std::optional<std::pair<int, int>> size;
     if (!options.resize.empty()) size = parseSize(options.resize);
 
+    // Three coarse steps; the bar shows only when they take more than a second.
+    Progress progress("convert", 3);
     image::Image img = image::readImage(options.input);
+    progress.advance();
     if (options.flipX) image::flipHorizontal(img);
     if (options.flipY) image::flipVertical(img);
     if (size) img = image::resize(img, size->first, size->second);
     // HDR outputs carry the exposure in their values; 8-bit outputs apply it in the tone mapper.
     if (image::isHdrFormat(outputFormat) && options.toneMap.exposureEv != 0.0f)
         image::scaleColour(img, std::exp2(options.toneMap.exposureEv));
+    progress.advance();
     image::writeImage(options.output, img, write);
+    progress.advance();
 }
 
 }  // namespace
@@ -139,16 +149,18 @@ void addHdrCommands(CLI::App& app) {
 
     auto info = std::make_shared<InfoOptions>();
     CLI::App* infoCmd = hdr->add_subcommand(
-        "info", "Print an image's format, size, per-channel min/max/mean, NaN/Inf counts and "
-                "header");
+        "info",
+        "Print an image's format, size, per-channel min/max/mean, NaN/Inf counts and "
+        "header");
     infoCmd->add_option("file", info->input, "Image file")->required()->check(CLI::ExistingFile);
     infoCmd->add_flag("--json", info->json, "Print JSON");
     infoCmd->callback([info] { runInfo(*info); });
 
     auto convert = std::make_shared<ConvertOptions>();
-    CLI::App* convertCmd = hdr->add_subcommand(
-        "convert", "Convert between image formats (.hdr .pfm .exr .tif .png .jpg); 8-bit "
-                   "outputs are tone mapped");
+    CLI::App* convertCmd =
+        hdr->add_subcommand("convert",
+                            "Convert between image formats (.hdr .pfm .exr .tif .png .jpg); 8-bit "
+                            "outputs are tone mapped");
     convertCmd->add_option("input", convert->input, "Input image")
         ->required()
         ->check(CLI::ExistingFile);

@@ -33,8 +33,9 @@ void addToneMapOptions(CLI::App& command, ToneMapCliOptions& options) {
     command.add_option("--key", options.key, "Middle-grey key for photographic / auto exposure")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    command.add_option("--white", options.white,
-                       "White point (scene luminance after exposure) for reinhard/photographic")
+    command
+        .add_option("--white", options.white,
+                    "White point (scene luminance after exposure) for reinhard/photographic")
         ->check(CLI::PositiveNumber);
     command.add_option("--gamma", options.gamma, "Encode with plain gamma G instead of sRGB")
         ->check(CLI::PositiveNumber);

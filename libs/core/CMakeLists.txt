@@ -9,5 +9,7 @@ if(LUMO_TESTS)
     add_library(lumo_test_support STATIC tests/support/TestSupport.cpp)
     target_include_directories(lumo_test_support PUBLIC tests/support)
     target_link_libraries(lumo_test_support PUBLIC GTest::gtest lumo::core PRIVATE lumo_options)
+    target_compile_definitions(lumo_test_support PRIVATE
+        LUMO_SOURCE_CORPUS="${CMAKE_SOURCE_DIR}/../shared/corpus")
     lumo_tests_in(tests DEPS lumo::core)
 endif()

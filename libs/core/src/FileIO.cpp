@@ -19,7 +19,9 @@ struct FileCloser {
 };
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
-std::string systemMessage() { return std::strerror(errno); }
+std::string systemMessage() {
+    return std::strerror(errno);
+}
 
 }  // namespace
 

@@ -11,8 +11,8 @@ namespace {
 // -1: follow the terminal; 0/1: forced.
 std::atomic<int> gForced{-1};
 
-constexpr std::int64_t kFirstDrawMs = 1000;   // nothing is drawn for work shorter than this
-constexpr std::int64_t kRedrawMs = 100;       // at most ten redraws a second
+constexpr std::int64_t kFirstDrawMs = 1000;  // nothing is drawn for work shorter than this
+constexpr std::int64_t kRedrawMs = 100;      // at most ten redraws a second
 constexpr int kBarWidth = 30;
 
 bool enabled() {
@@ -24,7 +24,9 @@ bool enabled() {
 
 }  // namespace
 
-void Progress::setEnabled(bool on) { gForced = on ? 1 : 0; }
+void Progress::setEnabled(bool on) {
+    gForced = on ? 1 : 0;
+}
 
 Progress::Progress(std::string label, std::uint64_t total)
     : label_(std::move(label)),
@@ -32,7 +34,9 @@ Progress::Progress(std::string label, std::uint64_t total)
       start_(std::chrono::steady_clock::now()),
       nextDrawMs_(kFirstDrawMs) {}
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+    finish();
+}
 
 void Progress::advance(std::uint64_t steps) {
     const std::uint64_t done = done_.fetch_add(steps) + steps;

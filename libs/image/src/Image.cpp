@@ -76,7 +76,8 @@ Image convertChannels(const Image& image, int channels) {
         const float* src = image.row(y);
         float* dst = out.row(y);
         for (int x = 0; x < image.width(); ++x, src += inChannels, dst += channels) {
-            const glm::vec3 c = inChannels == 1 ? glm::vec3(src[0]) : glm::vec3(src[0], src[1], src[2]);
+            const glm::vec3 c =
+                inChannels == 1 ? glm::vec3(src[0]) : glm::vec3(src[0], src[1], src[2]);
             const float alpha = inChannels == 4 ? src[3] : 1.0f;
             if (channels == 1) {
                 dst[0] = inChannels == 1 ? src[0] : luminance(c);

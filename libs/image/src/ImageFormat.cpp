@@ -7,17 +7,28 @@ namespace lumo::image {
 
 std::string formatName(ImageFormat format) {
     switch (format) {
-        case ImageFormat::Rgbe: return "Radiance RGBE";
-        case ImageFormat::Pfm: return "PFM";
-        case ImageFormat::OpenExr: return "OpenEXR";
-        case ImageFormat::Tiff: return "TIFF";
-        case ImageFormat::Png: return "PNG";
-        case ImageFormat::Jpeg: return "JPEG";
-        case ImageFormat::Gif: return "GIF";
-        case ImageFormat::Bmp: return "BMP";
-        case ImageFormat::Pnm: return "PNM";
-        case ImageFormat::Tga: return "TGA";
-        case ImageFormat::Unknown: break;
+        case ImageFormat::Rgbe:
+            return "Radiance RGBE";
+        case ImageFormat::Pfm:
+            return "PFM";
+        case ImageFormat::OpenExr:
+            return "OpenEXR";
+        case ImageFormat::Tiff:
+            return "TIFF";
+        case ImageFormat::Png:
+            return "PNG";
+        case ImageFormat::Jpeg:
+            return "JPEG";
+        case ImageFormat::Gif:
+            return "GIF";
+        case ImageFormat::Bmp:
+            return "BMP";
+        case ImageFormat::Pnm:
+            return "PNM";
+        case ImageFormat::Tga:
+            return "TGA";
+        case ImageFormat::Unknown:
+            break;
     }
     return "unknown";
 }
@@ -28,7 +39,8 @@ ImageFormat formatFromContent(std::span<const std::uint8_t> head) {
     };
     auto isSpace = [](std::uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
     if (startsWith({'#', '?'})) return ImageFormat::Rgbe;
-    if (head.size() >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') && isSpace(head[2]))
+    if (head.size() >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') &&
+        isSpace(head[2]))
         return ImageFormat::Pfm;
     if (startsWith({0x76, 0x2f, 0x31, 0x01})) return ImageFormat::OpenExr;
     if (startsWith({'I', 'I', 42, 0}) || startsWith({'M', 'M', 0, 42})) return ImageFormat::Tiff;

@@ -16,20 +16,27 @@ Image decodeImage(std::span<const std::uint8_t> bytes, const std::string& name,
     ImageFormat format = formatFromContent(bytes);
     if (format == ImageFormat::Unknown) format = formatFromExtension(name);
     switch (format) {
-        case ImageFormat::Rgbe: return decodeRgbe(bytes, name, options);
-        case ImageFormat::Pfm: return decodePfm(bytes, name, options);
-        case ImageFormat::OpenExr: return decodeExr(bytes, name, options);
-        case ImageFormat::Tiff: return decodeTiff(bytes, name, options);
+        case ImageFormat::Rgbe:
+            return decodeRgbe(bytes, name, options);
+        case ImageFormat::Pfm:
+            return decodePfm(bytes, name, options);
+        case ImageFormat::OpenExr:
+            return decodeExr(bytes, name, options);
+        case ImageFormat::Tiff:
+            return decodeTiff(bytes, name, options);
         case ImageFormat::Png:
         case ImageFormat::Jpeg:
         case ImageFormat::Gif:
         case ImageFormat::Bmp:
         case ImageFormat::Pnm:
-        case ImageFormat::Tga: return decodeLdr(bytes, name, options);
-        case ImageFormat::Unknown: break;
+        case ImageFormat::Tga:
+            return decodeLdr(bytes, name, options);
+        case ImageFormat::Unknown:
+            break;
     }
-    throw Error({name}, "unknown image format: expected Radiance .hdr, .pfm, .exr, .tif, .png, "
-                        ".jpg, .gif, .bmp, .ppm/.pgm or .tga");
+    throw Error({name},
+                "unknown image format: expected Radiance .hdr, .pfm, .exr, .tif, .png, "
+                ".jpg, .gif, .bmp, .ppm/.pgm or .tga");
 }
 
 Image readImage(const std::filesystem::path& path, const ReadOptions& options) {
@@ -63,11 +70,15 @@ void writeImage(const std::filesystem::path& path, const Image& image,
             });
             return;
         case ImageFormat::Png:
-        case ImageFormat::Jpeg: writeLdr(path, image, options); return;
-        default: break;
+        case ImageFormat::Jpeg:
+            writeLdr(path, image, options);
+            return;
+        default:
+            break;
     }
-    throw Error({path.string()}, "cannot write this file type: expected the extension .hdr, "
-                                 ".pfm, .exr, .tif, .png or .jpg");
+    throw Error({path.string()},
+                "cannot write this file type: expected the extension .hdr, "
+                ".pfm, .exr, .tif, .png or .jpg");
 }
 
 }  // namespace lumo::image

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include <png.h>
@@ -43,7 +43,9 @@ Image toImage(const Sample* samples, int width, int height, int stbChannels, Dec
     float* out = image.data();
     for (std::size_t i = 0; i < image.pixelCount(); ++i, samples += stbChannels, out += channels) {
         switch (stbChannels) {
-            case 1: out[0] = decode(samples[0]); break;
+            case 1:
+                out[0] = decode(samples[0]);
+                break;
             case 2:
                 out[0] = out[1] = out[2] = decode(samples[0]);
                 out[3] = static_cast<float>(samples[1]) * alphaScale;
@@ -135,7 +137,8 @@ Image decodeLdr(std::span<const std::uint8_t> bytes, const std::string& name,
     if (stbi_is_16_bit_from_memory(data, size)) {
         std::unique_ptr<stbi_us, StbFree> pixels(
             stbi_load_16_from_memory(data, size, &width, &height, &channels, 0));
-        if (!pixels) throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
+        if (!pixels)
+            throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
         image = toImage(
             pixels.get(), width, height, channels,
             [](stbi_us v) { return srgbDecode(static_cast<float>(v) / 65535.0f); },
@@ -143,7 +146,8 @@ Image decodeLdr(std::span<const std::uint8_t> bytes, const std::string& name,
     } else {
         std::unique_ptr<stbi_uc, StbFree> pixels(
             stbi_load_from_memory(data, size, &width, &height, &channels, 0));
-        if (!pixels) throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
+        if (!pixels)
+            throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
         const auto& table = srgbTable8();
         image = toImage(
             pixels.get(), width, height, channels, [&](stbi_uc v) { return table[v]; },
@@ -158,8 +162,8 @@ void writeLdr(const std::filesystem::path& path, const Image& image, const Write
     const ImageFormat format = formatFromExtension(path);
     if (format == ImageFormat::Png) {
         if (options.pngBits != 8 && options.pngBits != 16)
-            throw Error({path.string()}, "PNG bit depth must be 8 or 16, got " +
-                                             std::to_string(options.pngBits));
+            throw Error({path.string()},
+                        "PNG bit depth must be 8 or 16, got " + std::to_string(options.pngBits));
         writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
             writePng(temporary, display, options.pngBits);
         });
@@ -173,8 +177,8 @@ void writeLdr(const std::filesystem::path& path, const Image& image, const Write
                 throw Error({path.string()}, "cannot write JPEG");
         });
     } else {
-        throw Error({path.string()}, "cannot write " + formatName(format) +
-                                         " (8-bit output is .png or .jpg)");
+        throw Error({path.string()},
+                    "cannot write " + formatName(format) + " (8-bit output is .png or .jpg)");
     }
 }
 

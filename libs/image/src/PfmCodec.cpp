@@ -14,7 +14,9 @@
 namespace lumo::image {
 namespace {
 
-bool isSpace(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool isSpace(std::uint8_t c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
 // The PFM header is three whitespace-separated tokens after the magic; we track line and column
 // ourselves for error messages.
@@ -73,8 +75,7 @@ int parseDimension(HeaderTokens& tokens, const char* what) {
     if (ec != std::errc() || end != text.data() + text.size())
         tokens.fail(std::string("expected ") + what + " as a whole number, got \"" +
                     std::string(text) + "\"");
-    if (value <= 0)
-        tokens.fail(std::string(what) + " must be > 0, got " + std::to_string(value));
+    if (value <= 0) tokens.fail(std::string(what) + " must be > 0, got " + std::to_string(value));
     return value;
 }
 
@@ -150,7 +151,8 @@ std::vector<std::uint8_t> encodePfm(const Image& image) {
             for (int c = 0; c < channels; ++c) {
                 std::uint32_t word;
                 std::memcpy(&word, &src[static_cast<std::size_t>(x) * image.channels() + c], 4);
-                if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap32(word);
+                if constexpr (std::endian::native == std::endian::big)
+                    word = __builtin_bswap32(word);
                 std::memcpy(dst, &word, 4);
                 dst += 4;
             }

@@ -41,7 +41,7 @@ const glm::mat3 kXyzToRec709(3.2404542f, -0.9692660f, 0.0556434f,   //
                              -0.4985314f, 0.0415560f, 1.0572252f);
 
 struct Orientation {
-    bool slowIsY = true;   // scanlines run along X (rows) when true, along Y (columns) otherwise
+    bool slowIsY = true;      // scanlines run along X (rows) when true, along Y (columns) otherwise
     bool slowForward = true;  // scanlines in increasing image order (top row / left column first)
     bool fastForward = true;  // pixels in increasing image order (left to right / top to bottom)
     int slowCount = 0;        // number of scanlines
@@ -90,9 +90,8 @@ Orientation parseResolution(std::string_view line, const std::string& name, int 
         if (count > tokens.size()) break;
         tokens[count++] = line.substr(start, i - start);
     }
-    const std::string expected =
-        "expected a resolution string such as \"-Y 480 +X 640\", got \"" +
-        std::string(line.substr(0, 64)) + "\"";
+    const std::string expected = "expected a resolution string such as \"-Y 480 +X 640\", got \"" +
+                                 std::string(line.substr(0, 64)) + "\"";
     if (count != 4) headerError(name, lineNumber, 1, expected);
     auto axis = [&](std::string_view t, char& letter, bool& plus) {
         if (t.size() != 2 || (t[0] != '+' && t[0] != '-') || (t[1] != 'X' && t[1] != 'Y'))
@@ -163,9 +162,9 @@ Header parseHeader(ByteReader& in, const std::string& name) {
         } else if (key == "EXPOSURE") {
             double exposure = 0;
             if (!parseDouble(value, exposure) || !(exposure > 0) || !std::isfinite(exposure))
-                headerError(name, lineNumber, static_cast<int>(equals) + 2,
-                            "EXPOSURE must be a positive number, got \"" + std::string(value) +
-                                "\"");
+                headerError(
+                    name, lineNumber, static_cast<int>(equals) + 2,
+                    "EXPOSURE must be a positive number, got \"" + std::string(value) + "\"");
             header.exposure *= exposure;  // EXPOSURE lines accumulate (Radiance file format)
         }
     }
@@ -229,11 +228,19 @@ public:
     bool planar() const { return planar_; }
 
 private:
-    [[noreturn]] void fail(const std::string& message) const {
+    // `at` is the byte offset of the offending data (default: the read position).
+    [[noreturn]] void fail(const std::string& message, std::size_t at) const {
         throw Error({name_, 0, 0,
-                     "scanline " + std::to_string(scanline_ + 1) + " of " +
-                         std::to_string(count_) + ", byte " + std::to_string(in_.offset())},
+                     "scanline " + std::to_string(scanline_ + 1) + " of " + std::to_string(count_) +
+                         ", byte " + std::to_string(at)},
                     message);
+    }
+    [[noreturn]] void fail(const std::string& message) const { fail(message, in_.offset()); }
+
+    [[noreturn]] void badRun(std::uint64_t count, int x, std::size_t at) const {
+        fail("bad RLE run length " + std::to_string(count) + " at pixel " + std::to_string(x) +
+                 " of a " + std::to_string(length_) + "-pixel scanline",
+             at);
     }
 
     void needBytes(std::size_t n) const {
@@ -249,22 +256,19 @@ private:
             int x = 0;
             while (x < length_) {
                 needBytes(1);
+                const std::size_t countOffset = in_.offset();
                 int count = *in_.current();
                 in_.skip(1);
                 if (count > 128) {
                     count -= 128;
                     if (count > length_ - x)
-                        fail("bad RLE run length " + std::to_string(count) + " at pixel " +
-                             std::to_string(x) + " of a " + std::to_string(length_) +
-                             "-pixel scanline");
+                        badRun(static_cast<std::uint64_t>(count), x, countOffset);
                     needBytes(1);
                     std::memset(out + x, *in_.current(), static_cast<std::size_t>(count));
                     in_.skip(1);
                 } else {
                     if (count == 0 || count > length_ - x)
-                        fail("bad RLE run length " + std::to_string(count) + " at pixel " +
-                             std::to_string(x) + " of a " + std::to_string(length_) +
-                             "-pixel scanline");
+                        badRun(static_cast<std::uint64_t>(count), x, countOffset);
                     needBytes(static_cast<std::size_t>(count));
                     std::memcpy(out + x, in_.current(), static_cast<std::size_t>(count));
                     in_.skip(static_cast<std::size_t>(count));
@@ -283,18 +287,17 @@ private:
         int shift = 0;
         while (x < length_) {
             needBytes(4);
+            const std::size_t pixelOffset = in_.offset();
             const std::uint8_t* p = in_.current();
             in_.skip(4);
             if (p[0] == 1 && p[1] == 1 && p[2] == 1) {
                 if (x == 0) fail("old-style RLE run at the start of a scanline repeats nothing");
                 if (shift > 24) fail("old-style RLE run is too long");
                 const std::uint64_t count = static_cast<std::uint64_t>(p[3]) << shift;
-                if (count > static_cast<std::uint64_t>(length_ - x))
-                    fail("bad RLE run length " + std::to_string(count) + " at pixel " +
-                         std::to_string(x) + " of a " + std::to_string(length_) +
-                         "-pixel scanline");
+                if (count > static_cast<std::uint64_t>(length_ - x)) badRun(count, x, pixelOffset);
                 const std::uint8_t* previous = out + 4 * (x - 1);
-                for (std::uint64_t i = 0; i < count; ++i, ++x) std::memcpy(out + 4 * x, previous, 4);
+                for (std::uint64_t i = 0; i < count; ++i, ++x)
+                    std::memcpy(out + 4 * x, previous, 4);
                 shift += 8;
             } else {
                 std::memcpy(out + 4 * x, p, 4);
@@ -397,7 +400,9 @@ namespace {
 // Ward's float -> RGBE: the shared exponent of the largest channel, mantissas truncated.
 // NaN and negative channels become 0; values beyond the largest exponent saturate.
 std::array<std::uint8_t, 4> toRgbe(float r, float g, float b) {
-    auto clean = [](float v) { return v > 0 ? std::min(v, std::numeric_limits<float>::max()) : 0.0f; };
+    auto clean = [](float v) {
+        return v > 0 ? std::min(v, std::numeric_limits<float>::max()) : 0.0f;
+    };
     r = clean(r);
     g = clean(g);
     b = clean(b);
@@ -407,9 +412,7 @@ std::array<std::uint8_t, 4> toRgbe(float r, float g, float b) {
     const float mantissa = std::frexp(v, &e);  // v = mantissa * 2^e, mantissa in [0.5, 1)
     if (e + 128 > 255) return {255, 255, 255, 255};
     const float f = mantissa * 256.0f / v;
-    auto byte = [&](float c) {
-        return static_cast<std::uint8_t>(std::min(255.0f, c * f));
-    };
+    auto byte = [&](float c) { return static_cast<std::uint8_t>(std::min(255.0f, c * f)); };
     return {byte(r), byte(g), byte(b), static_cast<std::uint8_t>(e + 128)};
 }
 
@@ -462,7 +465,8 @@ std::vector<std::uint8_t> encodeRgbe(const Image& image) {
             const glm::vec3 c = image.rgb(x, y);
             const auto rgbe = toRgbe(c.r, c.g, c.b);
             if (rle) {
-                for (int k = 0; k < 4; ++k) planes[static_cast<std::size_t>(k) * width + x] = rgbe[k];
+                for (int k = 0; k < 4; ++k)
+                    planes[static_cast<std::size_t>(k) * width + x] = rgbe[k];
             } else {
                 out.insert(out.end(), rgbe.begin(), rgbe.end());
             }

@@ -20,7 +20,8 @@ Image makeSkyPanorama(int width, int height) {
     for (int y = 0; y < height; ++y) {
         const float theta = glm::pi<float>() * (static_cast<float>(y) + 0.5f) / height;  // from +Y
         for (int x = 0; x < width; ++x) {
-            const float phi = glm::two_pi<float>() * ((static_cast<float>(x) + 0.5f) / width - 0.5f);
+            const float phi =
+                glm::two_pi<float>() * ((static_cast<float>(x) + 0.5f) / width - 0.5f);
             const glm::vec3 d(std::sin(phi) * std::sin(theta), std::cos(theta),
                               -std::cos(phi) * std::sin(theta));
             glm::vec3 c;

@@ -10,11 +10,14 @@
 namespace lumo::test {
 
 std::filesystem::path corpusDir() {
-    for (const char* variable : {"LUMO_CORPUS", "LUMO_DEFAULT_CORPUS"}) {
-        const char* value = std::getenv(variable);
-        if (value && *value && std::filesystem::is_directory(value))
-            return std::filesystem::canonical(value);
+    if (const char* value = std::getenv("LUMO_CORPUS"); value && *value) {
+        // An explicit folder that does not exist means: no corpus.
+        if (!std::filesystem::is_directory(value)) return {};
+        return std::filesystem::canonical(value);
     }
+    // ../shared/corpus beside the checkout this test was built from.
+    if (std::filesystem::is_directory(LUMO_SOURCE_CORPUS))
+        return std::filesystem::canonical(LUMO_SOURCE_CORPUS);
     return {};
 }
 
@@ -23,9 +26,9 @@ ScratchDir::ScratchDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "lumo";
     std::replace(name.begin(), name.end(), '/', '_');
-    path_ = std::filesystem::temp_directory_path() /
-            ("lumo-test-" + name + "-" + std::to_string(::getpid()) + "-" +
-             std::to_string(counter++));
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("lumo-test-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
 }

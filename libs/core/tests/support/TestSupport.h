@@ -30,9 +30,9 @@ private:
 }  // namespace lumo::test
 
 // Skips the current test, saying why, when the shared corpus is absent.
-#define LUMO_REQUIRE_CORPUS()                                                              \
-    do {                                                                                   \
-        if (::lumo::test::corpusDir().empty())                                             \
-            GTEST_SKIP() << "shared corpus not found (set LUMO_CORPUS or provide "         \
-                            "../shared/corpus); skipping";                                 \
+#define LUMO_REQUIRE_CORPUS()                                                      \
+    do {                                                                           \
+        if (::lumo::test::corpusDir().empty())                                     \
+            GTEST_SKIP() << "shared corpus not found (set LUMO_CORPUS or provide " \
+                            "../shared/corpus); skipping";                         \
     } while (false)

@@ -17,16 +17,15 @@ template <typename A, typename B>
 }
 }  // namespace lumo::detail
 
-#define LUMO_CHECK(cond) \
-    ((cond) ? (void)0 : ::lumo::detail::checkFailed(__FILE__, __LINE__, #cond))
+#define LUMO_CHECK(cond) ((cond) ? (void)0 : ::lumo::detail::checkFailed(__FILE__, __LINE__, #cond))
 
-#define LUMO_CHECK_OP_(a, op, b)                                                          \
-    do {                                                                                  \
-        const auto& lumoCheckA_ = (a);                                                    \
-        const auto& lumoCheckB_ = (b);                                                    \
-        if (!(lumoCheckA_ op lumoCheckB_))                                                \
+#define LUMO_CHECK_OP_(a, op, b)                                                              \
+    do {                                                                                      \
+        const auto& lumoCheckA_ = (a);                                                        \
+        const auto& lumoCheckB_ = (b);                                                        \
+        if (!(lumoCheckA_ op lumoCheckB_))                                                    \
             ::lumo::detail::checkOpFailed(__FILE__, __LINE__, #a " " #op " " #b, lumoCheckA_, \
-                                          lumoCheckB_);                                   \
+                                          lumoCheckB_);                                       \
     } while (false)
 
 #define LUMO_CHECK_EQ(a, b) LUMO_CHECK_OP_(a, ==, b)

@@ -85,7 +85,9 @@ private:
 };
 
 // Rec.709 relative luminance of a linear colour.
-inline float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+inline float luminance(glm::vec3 c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
 
 // A copy with `channels` channels: Y -> RGB replicates, RGB -> Y takes luminance, alpha is
 // added as 1 or dropped.

@@ -9,7 +9,7 @@ namespace lumo::image {
 class Image;
 
 struct ChannelStatistics {
-    double min = 0;   // over finite values; 0 when there are none
+    double min = 0;  // over finite values; 0 when there are none
     double max = 0;
     double mean = 0;  // arithmetic mean of finite values
     std::size_t nanCount = 0;

@@ -22,13 +22,13 @@ namespace lumo::image {
 class Image;
 
 enum class ToneMapOperator {
-    Clamp,            // exposure, then clip to [0, 1]
-    Reinhard,         // Reinhard et al. 2002 eq. 4 (global, with white point) on luminance
-    Photographic,     // Reinhard et al. 2002 eq. 2-4: key / log-average, then eq. 4
-    Drago,            // Drago et al. 2003 adaptive logarithmic mapping, eq. 4, bias 0.85
-    AcesNarkowicz,    // Narkowicz 2015 fit of the ACES filmic curve
-    AcesHill,         // Stephen Hill's fit of the ACES RRT+ODT, with its input/output matrices
-    PbrNeutral,       // Khronos PBR Neutral (2024)
+    Clamp,          // exposure, then clip to [0, 1]
+    Reinhard,       // Reinhard et al. 2002 eq. 4 (global, with white point) on luminance
+    Photographic,   // Reinhard et al. 2002 eq. 2-4: key / log-average, then eq. 4
+    Drago,          // Drago et al. 2003 adaptive logarithmic mapping, eq. 4, bias 0.85
+    AcesNarkowicz,  // Narkowicz 2015 fit of the ACES filmic curve
+    AcesHill,       // Stephen Hill's fit of the ACES RRT+ODT, with its input/output matrices
+    PbrNeutral,     // Khronos PBR Neutral (2024)
 };
 
 enum class TransferFunction { Srgb, Gamma, Linear };
@@ -69,14 +69,14 @@ ToneMapStatistics measureToneMapStatistics(const Image& image);
 // Everything the per-pixel curve needs, resolved from settings and statistics: the same values
 // become the uniforms of the GPU pass.
 struct ToneMapParameters {
-    int op = 0;              // ToneMapOperator as int (GLSL has no enums)
-    float scale = 1.0f;      // linear multiplier: 2^EV (x key / Lavg with auto exposure)
+    int op = 0;          // ToneMapOperator as int (GLSL has no enums)
+    float scale = 1.0f;  // 2^EV (x key / Lavg with auto exposure, not Photographic/Drago)
     float key = 0.18f;
-    float logAverage = 1.0f; // Lavg after scale
+    float logAverage = 1.0f;      // Lavg after scale
     float whiteLuminance = 1.0f;  // after scale
     float maxLuminance = 1.0f;    // after scale
     float dragoBias = 0.85f;
-    int transfer = 0;        // TransferFunction as int
+    int transfer = 0;  // TransferFunction as int
     float gamma = 2.2f;
 };
 
