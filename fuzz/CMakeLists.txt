@@ -1,11 +1,12 @@
 # libFuzzer targets, one per parser or decoder (build with clang: ./run test does).
-function(lumo_fuzzer name)
-    add_executable(${name} ${name}.cpp)
+function(lumo_fuzzer name decoder)
+    add_executable(${name} fuzz_decoder.cpp)
+    target_compile_definitions(${name} PRIVATE LUMO_FUZZ_DECODER=${decoder})
     target_link_libraries(${name} PRIVATE lumo::image lumo_options)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-lumo_fuzzer(fuzz_rgbe)
-lumo_fuzzer(fuzz_pfm)
-lumo_fuzzer(fuzz_exr)
-lumo_fuzzer(fuzz_tiff)
+lumo_fuzzer(fuzz_rgbe decodeRgbe)
+lumo_fuzzer(fuzz_pfm decodePfm)
+lumo_fuzzer(fuzz_exr decodeExr)
+lumo_fuzzer(fuzz_tiff decodeTiff)

@@ -54,6 +54,21 @@ void writeFileAtomically(const std::filesystem::path& path,
                                std::to_string(::getpid()) + "-" + std::to_string(counter++));
     try {
         write(temporary);
+    } catch (const Error& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        // Writers (and the libraries under them) name the file they were given: name the one
+        // the user asked for instead.
+        auto rename = [&](std::string text) {
+            const std::string from = temporary.string(), to = path.string();
+            for (std::size_t at = text.find(from); at != std::string::npos;
+                 at = text.find(from, at + to.size()))
+                text.replace(at, from.size(), to);
+            return text;
+        };
+        SourceLocation location = e.location();
+        location.file = rename(location.file);
+        throw Error(location, rename(e.message()));
     } catch (...) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);

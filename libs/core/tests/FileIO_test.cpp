@@ -32,6 +32,19 @@ TEST(FileIO, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
     EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "old");
 }
 
+TEST(FileIO, ErrorsFromTheWriterNameTheFinalPath) {
+    test::ScratchDir dir;
+    try {
+        writeFileAtomically(dir / "a.exr", [](const std::filesystem::path& temporary) {
+            throw Error({temporary.string()}, "cannot open \"" + temporary.string() + "\"");
+        });
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        const std::string path = (dir / "a.exr").string();
+        EXPECT_EQ(e.what(), path + ": cannot open \"" + path + "\"");
+    }
+}
+
 TEST(FileIO, MissingFileNamesThePath) {
     test::ScratchDir dir;
     try {

@@ -1,5 +1,7 @@
 #include "lumo/image/ImageIO.h"
 
+#include <algorithm>
+
 #include "lumo/core/Error.h"
 #include "lumo/core/FileIO.h"
 #include "lumo/image/ExrCodec.h"
@@ -9,6 +11,17 @@
 #include "lumo/image/TiffCodec.h"
 
 namespace lumo::image {
+
+void checkImageSize(const std::string& name, std::int64_t width, std::int64_t height,
+                    const ReadOptions& options) {
+    if (width <= 0 || height <= 0)
+        throw Error({name},
+                    "image has zero size " + std::to_string(width) + "x" + std::to_string(height));
+    const std::int64_t limit = std::min(options.maxPixels, kMaxPixels);
+    if (width > limit || height > limit || width * height > limit)
+        throw Error({name}, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                ", more than the limit of " + std::to_string(limit) + " pixels");
+}
 
 Image decodeImage(std::span<const std::uint8_t> bytes, const std::string& name,
                   const ReadOptions& options) {

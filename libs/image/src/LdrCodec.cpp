@@ -128,11 +128,7 @@ Image decodeLdr(std::span<const std::uint8_t> bytes, const std::string& name,
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(data, size, &width, &height, &channels))
         throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
-    if (width <= 0 || height <= 0) throw Error({name}, "image has zero size");
-    if (static_cast<std::int64_t>(width) * height > options.maxPixels)
-        throw Error({name}, "image is " + std::to_string(width) + "x" + std::to_string(height) +
-                                ", more than the limit of " + std::to_string(options.maxPixels) +
-                                " pixels");
+    checkImageSize(name, width, height, options);
     Image image;
     if (stbi_is_16_bit_from_memory(data, size)) {
         std::unique_ptr<stbi_us, StbFree> pixels(

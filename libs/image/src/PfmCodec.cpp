@@ -101,11 +101,8 @@ Image decodePfm(std::span<const std::uint8_t> bytes, const std::string& name,
                     std::string(scaleText) + "\"");
     const std::size_t dataOffset = tokens.dataOffset();
 
+    checkImageSize(name, width, height, options);
     const std::int64_t pixels = static_cast<std::int64_t>(width) * height;
-    if (pixels > options.maxPixels)
-        throw Error({name}, "image is " + std::to_string(width) + "x" + std::to_string(height) +
-                                ", more than the limit of " + std::to_string(options.maxPixels) +
-                                " pixels");
     const std::uint64_t needed = static_cast<std::uint64_t>(pixels) * channels * 4;
     const std::uint64_t available = bytes.size() - dataOffset;
     if (available < needed)

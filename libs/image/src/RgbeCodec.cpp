@@ -349,11 +349,7 @@ Image decodeRgbe(std::span<const std::uint8_t> bytes, const std::string& name,
     ByteReader in(bytes);
     Header header = parseHeader(in, name);
     const Orientation& o = header.orientation;
-    const std::int64_t pixels = static_cast<std::int64_t>(header.width) * header.height;
-    if (pixels > options.maxPixels)
-        throw Error({name}, "image is " + std::to_string(header.width) + "x" +
-                                std::to_string(header.height) + ", more than the limit of " +
-                                std::to_string(options.maxPixels) + " pixels");
+    checkImageSize(name, header.width, header.height, options);
     const std::uint64_t minBytes =
         static_cast<std::uint64_t>(o.slowCount) * minScanlineBytes(o.fastCount);
     if (in.remaining() < minBytes)

@@ -38,6 +38,11 @@ struct WriteOptions {
     ToneMapSettings toneMap;
 };
 
+// For decoders: throws lumo::Error naming `name` unless 0 < width, height and width * height is
+// within options.maxPixels (and kMaxPixels, which Image enforces). Call it before allocating.
+void checkImageSize(const std::string& name, std::int64_t width, std::int64_t height,
+                    const ReadOptions& options);
+
 // Reads a file; the format comes from its content, else its extension.
 Image readImage(const std::filesystem::path& path, const ReadOptions& options = {});
 
