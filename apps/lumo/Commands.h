@@ -8,7 +8,10 @@ namespace lumo::app {
 
 // Subcommands hold their options in objects owned by `app` (via callbacks capturing a
 // shared_ptr), so main only wires them up.
-void addHdrCommands(CLI::App& app);     // lumo hdr info | convert
+// `lumo hdr ...`: each takes the `hdr` group (one line per subcommand, in main.cpp's order).
+void addHdrInfoCommand(CLI::App& hdr);     // HdrInfoConvertCommands.cpp
+void addHdrConvertCommand(CLI::App& hdr);  // HdrInfoConvertCommands.cpp
+
 void addCompareCommand(CLI::App& app);  // lumo compare
 void addDemoCommand(CLI::App& app);     // lumo demo
 

@@ -9,7 +9,10 @@
 int main(int argc, char** argv) {
     CLI::App app{"lumo: HDR image-based lighting renderer and VRML/X3D browser"};
     app.require_subcommand(1);
-    lumo::app::addHdrCommands(app);
+    CLI::App* hdr = app.add_subcommand("hdr", "HDR image tools");
+    hdr->require_subcommand(1);
+    lumo::app::addHdrInfoCommand(*hdr);
+    lumo::app::addHdrConvertCommand(*hdr);
     lumo::app::addCompareCommand(app);
     lumo::app::addDemoCommand(app);
     try {

@@ -1,4 +1,4 @@
-// lumo hdr info | convert
+// lumo hdr info, lumo hdr convert
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -143,12 +143,9 @@ void runConvert(const ConvertOptions& options) {
 
 }  // namespace
 
-void addHdrCommands(CLI::App& app) {
-    CLI::App* hdr = app.add_subcommand("hdr", "HDR image tools");
-    hdr->require_subcommand(1);
-
+void addHdrInfoCommand(CLI::App& hdr) {
     auto info = std::make_shared<InfoOptions>();
-    CLI::App* infoCmd = hdr->add_subcommand(
+    CLI::App* infoCmd = hdr.add_subcommand(
         "info",
         "Print an image's format, size, per-channel min/max/mean, NaN/Inf counts and "
         "header");
