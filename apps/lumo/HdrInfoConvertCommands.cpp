@@ -152,12 +152,14 @@ void addHdrInfoCommand(CLI::App& hdr) {
     infoCmd->add_option("file", info->input, "Image file")->required()->check(CLI::ExistingFile);
     infoCmd->add_flag("--json", info->json, "Print JSON");
     infoCmd->callback([info] { runInfo(*info); });
+}
 
+void addHdrConvertCommand(CLI::App& hdr) {
     auto convert = std::make_shared<ConvertOptions>();
     CLI::App* convertCmd =
-        hdr->add_subcommand("convert",
-                            "Convert between image formats (.hdr .pfm .exr .tif .png .jpg); 8-bit "
-                            "outputs are tone mapped");
+        hdr.add_subcommand("convert",
+                           "Convert between image formats (.hdr .pfm .exr .tif .png .jpg); 8-bit "
+                           "outputs are tone mapped");
     convertCmd->add_option("input", convert->input, "Input image")
         ->required()
         ->check(CLI::ExistingFile);
