@@ -78,17 +78,15 @@ bool parseDouble(std::string_view text, double& value) {
 
 // "-Y 480 +X 640" and the seven other orders/signs.
 Orientation parseResolution(std::string_view line, const std::string& name, int lineNumber) {
-    std::array<std::string_view, 4> tokens;
+    // Split on blanks; a fifth token makes the count wrong, which is all we need to know.
+    std::array<std::string_view, 5> tokens;
     std::size_t count = 0;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-        if (i >= line.size()) break;
-        const std::size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-        if (count == tokens.size()) count = tokens.size() + 1;
-        if (count > tokens.size()) break;
-        tokens[count++] = line.substr(start, i - start);
+    for (std::size_t i = 0; i < line.size() && count < tokens.size();) {
+        const std::size_t start = line.find_first_not_of(" \t\r", i);
+        if (start == std::string_view::npos) break;
+        const std::size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
+        tokens[count++] = line.substr(start, end - start);
+        i = end;
     }
     const std::string expected = "expected a resolution string such as \"-Y 480 +X 640\", got \"" +
                                  std::string(line.substr(0, 64)) + "\"";
