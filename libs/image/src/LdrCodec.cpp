@@ -15,19 +15,11 @@
 
 #include "lumo/core/Error.h"
 #include "lumo/core/FileIO.h"
+#include "lumo/image/ColourSpace.h"
 #include "lumo/image/ImageIO.h"
 
 namespace lumo::image {
 namespace {
-
-const std::array<float, 256>& srgbTable8() {
-    static const std::array<float, 256> table = [] {
-        std::array<float, 256> t{};
-        for (int i = 0; i < 256; ++i) t[i] = srgbDecode(static_cast<float>(i) / 255.0f);
-        return t;
-    }();
-    return table;
-}
 
 struct StbFree {
     void operator()(void* p) const { stbi_image_free(p); }
@@ -144,7 +136,7 @@ Image decodeLdr(std::span<const std::uint8_t> bytes, const std::string& name,
             stbi_load_from_memory(data, size, &width, &height, &channels, 0));
         if (!pixels)
             throw Error({name}, std::string("cannot decode image: ") + stbi_failure_reason());
-        const auto& table = srgbTable8();
+        const auto& table = srgbDecodeTable8();
         image = toImage(
             pixels.get(), width, height, channels, [&](stbi_uc v) { return table[v]; },
             1.0f / 255.0f);

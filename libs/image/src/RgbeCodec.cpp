@@ -8,10 +8,9 @@
 #include <cstring>
 #include <limits>
 
-#include <glm/mat3x3.hpp>
-
 #include "ByteReader.h"
 #include "lumo/core/Error.h"
+#include "lumo/image/ColourSpace.h"
 #include "lumo/image/ImageIO.h"
 
 namespace lumo::image {
@@ -34,11 +33,6 @@ const std::array<float, 256>& exponentScale() {
     }();
     return table;
 }
-
-// CIE XYZ -> linear Rec.709 RGB (D65), for FORMAT=32-bit_rle_xyze. Column-major (GLM).
-const glm::mat3 kXyzToRec709(3.2404542f, -0.9692660f, 0.0556434f,   //
-                             -1.5371385f, 1.8760108f, -0.2040259f,  //
-                             -0.4985314f, 0.0415560f, 1.0572252f);
 
 struct Orientation {
     bool slowIsY = true;      // scanlines run along X (rows) when true, along Y (columns) otherwise
@@ -377,15 +371,7 @@ Image decodeRgbe(std::span<const std::uint8_t> bytes, const std::string& name,
         }
         convertScanline(decoder, o.fastCount, first, stride, inverseExposure);
     }
-    if (header.xyze) {
-        float* p = image.data();
-        for (std::size_t i = 0; i < image.pixelCount(); ++i, p += 3) {
-            const glm::vec3 rgb = kXyzToRec709 * glm::vec3(p[0], p[1], p[2]);
-            p[0] = rgb.r;
-            p[1] = rgb.g;
-            p[2] = rgb.b;
-        }
-    }
+    if (header.xyze) convertXyzToRec709(image);
     return image;
 }
 

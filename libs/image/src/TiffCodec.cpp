@@ -13,6 +13,7 @@
 #include <tiffio.h>
 
 #include "lumo/core/Error.h"
+#include "lumo/image/ColourSpace.h"
 #include "lumo/image/ImageIO.h"
 #include "lumo/image/ToneMap.h"
 
@@ -320,12 +321,6 @@ void convertSamples(const std::uint8_t* in, SampleKind kind, int inStride, float
     }
 }
 
-std::array<float, 256> srgbTable() {
-    std::array<float, 256> table{};
-    for (int i = 0; i < 256; ++i) table[i] = srgbDecode(float(i) / 255.0f);
-    return table;
-}
-
 // Reads every strip or tile (each plane, for separate planes) into an image in stored order.
 class BlockDecoder {
 public:
@@ -347,7 +342,7 @@ public:
 
     Image decode() {
         Image image = Image::uninitialized(int(info_.width), int(info_.height), channels_);
-        srgb_ = kind_ == SampleKind::Unorm8 ? srgbTable() : std::array<float, 256>{};
+        srgb_ = kind_ == SampleKind::Unorm8 ? srgbDecodeTable8() : std::array<float, 256>{};
         const int planes = separate_ ? channels_ : 1;
         for (int plane = 0; plane < planes; ++plane)
             for (std::uint32_t y = 0; y < info_.height; y += info_.blockHeight)
@@ -399,17 +394,6 @@ private:
 };
 
 // ---- colour and orientation -------------------------------------------------------------------
-
-// CIE XYZ -> linear Rec.709 RGB (D65), the sRGB standard matrix.
-void xyzToRec709(Image& image) {
-    for (std::size_t i = 0; i < image.pixelCount(); ++i) {
-        float* p = image.data() + i * 3;
-        const float x = p[0], y = p[1], z = p[2];
-        p[0] = 3.2404542f * x - 1.5371385f * y - 0.4985314f * z;
-        p[1] = -0.9692660f * x + 1.8760108f * y + 0.0415560f * z;
-        p[2] = 0.0556434f * x - 0.2040259f * y + 1.0572252f * z;
-    }
-}
 
 // The image as displayed, from the stored one: the Orientation tag says where the stored row 0
 // and column 0 are (TIFF 6.0, section 8). Orientations 5-8 swap width and height. libtiff
@@ -480,7 +464,7 @@ Image decodeTiffUnchecked(std::span<const std::uint8_t> bytes, const std::string
     readBlockShape(reader, info);
     const int channels = outputChannels(info, reader);
     Image image = BlockDecoder(reader, info, channels).decode();
-    if (info.photometric == PHOTOMETRIC_LOGLUV) xyzToRec709(image);
+    if (info.photometric == PHOTOMETRIC_LOGLUV) convertXyzToRec709(image);
     image.metadata() = std::move(metadata);
     return applyOrientation(std::move(image), info.orientation);
 }
