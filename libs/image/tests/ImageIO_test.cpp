@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ImageTestSupport.h"
 #include "TestSupport.h"
 #include "lumo/core/Error.h"
 #include "lumo/core/FileIO.h"
@@ -24,11 +25,6 @@ Image gradient(int width, int height, int channels) {
     return image;
 }
 
-bool bitIdentical(const Image& a, const Image& b) {
-    return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
-           std::memcmp(a.data(), b.data(), a.valueCount() * sizeof(float)) == 0;
-}
-
 TEST(ImageIO, FloatFormatsRoundTripBitExact) {
     test::ScratchDir dir;
     for (const char* name : {"a.pfm", "a.exr", "a.tif"}) {
@@ -37,13 +33,15 @@ TEST(ImageIO, FloatFormatsRoundTripBitExact) {
             image.at(3, 2, 0) = -1.5f;
             image.at(4, 2, 0) = std::numeric_limits<float>::denorm_min();
             writeImage(dir / name, image);
-            EXPECT_TRUE(bitIdentical(readImage(dir / name), image)) << name << " " << channels;
+            SCOPED_TRACE(std::string(name) + " " + std::to_string(channels));
+            test::expectBitExact(readImage(dir / name), image);
         }
     }
     Image rgba = gradient(5, 4, 4);
     for (const char* name : {"b.exr", "b.tif"}) {
         writeImage(dir / name, rgba);
-        EXPECT_TRUE(bitIdentical(readImage(dir / name), rgba)) << name;
+        SCOPED_TRACE(name);
+        test::expectBitExact(readImage(dir / name), rgba);
     }
 }
 
@@ -144,7 +142,8 @@ TEST(ImageIO, EveryFormatsTruncationIsAnErrorOrLosesNothing) {
             const std::span<const std::uint8_t> cut(bytes.data(), size);
             try {
                 const Image decoded = decodeImage(cut, name);
-                EXPECT_TRUE(bitIdentical(decoded, whole)) << name << " cut to " << size;
+                SCOPED_TRACE(std::string(name) + " cut to " + std::to_string(size));
+                test::expectBitExact(decoded, whole);
             } catch (const Error&) {
             }
         }

@@ -13,6 +13,7 @@
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
 
+#include "ImageTestSupport.h"
 #include "TestSupport.h"
 #include "lumo/core/Error.h"
 #include "lumo/core/FileIO.h"
@@ -21,69 +22,20 @@
 namespace lumo::image {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-const std::vector<float> kSpecialValues = {0.0f,
-                                           -0.0f,
-                                           1.0f,
-                                           -1.0f,
-                                           kNaN,
-                                           kInf,
-                                           -kInf,
-                                           std::numeric_limits<float>::denorm_min(),
-                                           -1e-40f,
-                                           1e-39f,
-                                           std::numeric_limits<float>::max(),
-                                           -std::numeric_limits<float>::max(),
-                                           std::numeric_limits<float>::min(),
-                                           65504.0f,
-                                           1e20f,
-                                           -3.5f,
-                                           0.1f};
-
-Image makeTestImage(int width, int height, int channels, unsigned seed = 1) {
-    Image image(width, height, channels);
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<float> mantissa(-1.0f, 1.0f);
-    std::uniform_int_distribution<int> exponent(-30, 30);
-    auto values = image.values();
-    for (std::size_t i = 0; i < values.size(); ++i)
-        values[i] = i < kSpecialValues.size() ? kSpecialValues[i]
-                                              : std::ldexp(mantissa(random), exponent(random));
-    return image;
-}
+using test::expectBitExact;
+using test::kInf;
+using test::kNaN;
+using test::kSpecialValues;
+using test::makeTestImage;
 
 Image readTiff(const std::filesystem::path& path, const ReadOptions& options = {}) {
     const auto bytes = readFile(path);
     return decodeTiff(bytes, path.filename().string(), options);
 }
 
-void expectBitExact(const Image& actual, const Image& expected) {
-    ASSERT_EQ(actual.width(), expected.width());
-    ASSERT_EQ(actual.height(), expected.height());
-    ASSERT_EQ(actual.channels(), expected.channels());
-    for (std::size_t i = 0; i < expected.valueCount(); ++i) {
-        std::uint32_t a, e;
-        std::memcpy(&a, actual.data() + i, 4);
-        std::memcpy(&e, expected.data() + i, 4);
-        ASSERT_EQ(a, e) << "value " << i << ": " << actual.data()[i] << " vs "
-                        << expected.data()[i];
-    }
-}
-
 std::string decodeError(std::span<const std::uint8_t> bytes, const std::string& name,
                         const ReadOptions& options = {}) {
-    try {
-        decodeTiff(bytes, name, options);
-    } catch (const Error& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << name << ": not a lumo::Error: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << name << ": decoded without error";
-    return {};
+    return test::decodeErrorOf(decodeTiff, bytes, name, options);
 }
 
 // ---- writing test files with libtiff ------------------------------------------------------------
