@@ -10,3 +10,8 @@ lumo_fuzzer(fuzz_rgbe decodeRgbe)
 lumo_fuzzer(fuzz_pfm decodePfm)
 lumo_fuzzer(fuzz_exr decodeExr)
 lumo_fuzzer(fuzz_tiff decodeTiff)
+
+# The VRML / X3D classic lexer and field-value reader (libs/scene).
+add_executable(fuzz_vrml_lexer fuzz_vrml_lexer.cpp)
+target_link_libraries(fuzz_vrml_lexer PRIVATE lumo::scene lumo_options)
+target_link_options(fuzz_vrml_lexer PRIVATE -fsanitize=fuzzer)
