@@ -15,3 +15,8 @@ lumo_fuzzer(fuzz_tiff decodeTiff)
 add_executable(fuzz_vrml_lexer fuzz_vrml_lexer.cpp)
 target_link_libraries(fuzz_vrml_lexer PRIVATE lumo::scene lumo_options)
 target_link_options(fuzz_vrml_lexer PRIVATE -fsanitize=fuzzer)
+
+# The VRML / X3D classic parser over that lexer (libs/scene).
+add_executable(fuzz_vrml_parser fuzz_vrml_parser.cpp)
+target_link_libraries(fuzz_vrml_parser PRIVATE lumo::scene lumo_options)
+target_link_options(fuzz_vrml_parser PRIVATE -fsanitize=fuzzer)

@@ -9,10 +9,16 @@ namespace lumo::app {
 // Subcommands hold their options in objects owned by `app` (via callbacks capturing a
 // shared_ptr), so main only wires them up.
 // `lumo hdr ...`: each takes the `hdr` group (one line per subcommand, in main.cpp's order).
-void addHdrInfoCommand(CLI::App& hdr);     // HdrInfoConvertCommands.cpp
-void addHdrConvertCommand(CLI::App& hdr);  // HdrInfoConvertCommands.cpp
+void addHdrInfoCommand(CLI::App& hdr);      // HdrInfoConvertCommands.cpp
+void addHdrConvertCommand(CLI::App& hdr);   // HdrInfoConvertCommands.cpp
+void addHdrAssembleCommand(CLI::App& hdr);  // HdrAssembleCommand.cpp
+void addHdrProjectCommand(CLI::App& hdr);   // HdrProjectCommand.cpp
+void addHdrShCommand(CLI::App& hdr);        // HdrShCommand.cpp
+void addHdrConvolveCommand(CLI::App& hdr);  // HdrConvolveCommand.cpp
+void addHdrLightsCommand(CLI::App& hdr);    // HdrLightsCommand.cpp
 
 void addCompareCommand(CLI::App& app);  // lumo compare
+void addParseCommand(CLI::App& app);    // lumo parse (ParseCommand.cpp)
 void addDemoCommand(CLI::App& app);     // lumo demo
 
 }  // namespace lumo::app

@@ -13,7 +13,13 @@ int main(int argc, char** argv) {
     hdr->require_subcommand(1);
     lumo::app::addHdrInfoCommand(*hdr);
     lumo::app::addHdrConvertCommand(*hdr);
+    lumo::app::addHdrAssembleCommand(*hdr);
+    lumo::app::addHdrProjectCommand(*hdr);
+    lumo::app::addHdrShCommand(*hdr);
+    lumo::app::addHdrConvolveCommand(*hdr);
+    lumo::app::addHdrLightsCommand(*hdr);
     lumo::app::addCompareCommand(app);
+    lumo::app::addParseCommand(app);
     lumo::app::addDemoCommand(app);
     try {
         app.parse(argc, argv);

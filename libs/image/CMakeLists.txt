@@ -2,7 +2,7 @@ file(GLOB image_sources CONFIGURE_DEPENDS src/*.cpp)
 lumo_library(image
     SOURCES ${image_sources}
     DEPS lumo::core
-    PRIVATE_DEPS OpenEXR::OpenEXR TIFF::TIFF PNG::PNG TBB::tbb)
+    PRIVATE_DEPS OpenEXR::OpenEXR TIFF::TIFF PNG::PNG TBB::tbb Eigen3::Eigen PkgConfig::EXIF)
 # stb_image's implementation is third-party code: compile it without our warnings.
 set_source_files_properties(src/StbImplementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
 

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "LumoProcess.h"
 #include "TestSupport.h"
 #include "lumo/core/FileIO.h"
 #include "lumo/image/ImageIO.h"
@@ -20,36 +21,9 @@ namespace {
 
 using testing::HasSubstr;
 
-struct CliRun {
-    int exitCode = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-CliRun lumo(const test::ScratchDir& dir, const std::string& args) {
-    const std::string command = std::string(LUMO_BINARY) + " " + args + " > '" +
-                                (dir / ".stdout").string() + "' 2> '" + (dir / ".stderr").string() +
-                                "'";
-    const int status = std::system(command.c_str());
-    CliRun run;
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(dir / ".stdout");
-    run.err = slurp(dir / ".stderr");
-    std::filesystem::remove(dir / ".stdout");
-    std::filesystem::remove(dir / ".stderr");
-    return run;
-}
-
-std::string quoted(const std::filesystem::path& p) {
-    return "'" + p.string() + "'";
-}
+using test::CliRun;
+using test::lumo;
+using test::quoted;
 
 class Cli : public testing::Test {
 protected:

@@ -70,10 +70,16 @@ public:
     Token next() {
         if (hasPeeked_) {
             hasPeeked_ = false;
+            lastKind_ = peeked_.kind;
             return peeked_;
         }
-        return scan();
+        Token token = scan();
+        lastKind_ = token.kind;
+        return token;
     }
+    // The kind of the token next() returned last (End before the first): after a reader threw,
+    // this tells a parser whether the offending token was a brace it must account for.
+    TokenKind lastKind() const { return lastKind_; }
 
     const std::string& fileName() const { return fileName_; }
     SourceLocation location(const Token& token) const {
@@ -100,6 +106,7 @@ private:
     int line_ = 1;
     Variant variant_ = Variant::Vrml97;
     bool hasPeeked_ = false;
+    TokenKind lastKind_ = TokenKind::End;
     Token peeked_;
 };
 

@@ -1,0 +1,50 @@
+// lumo hdr sh end to end.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "LumoProcess.h"
+#include "TestSupport.h"
+#include "lumo/image/ImageIO.h"
+
+namespace lumo {
+namespace {
+
+using Output = test::CliRun;
+
+TEST(HdrSh, WhiteFurnacePrintsTwoRootPiAndNoWarning) {
+    test::ScratchDir dir;
+    image::Image white(64, 32, 3);
+    for (float& v : white.values()) v = 1.0f;
+    image::writeImage(dir / "white.exr", white);
+    const Output run = test::lumo(dir, "hdr sh --order 1 '" + (dir / "white.exr").string() + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_THAT(run.out, testing::HasSubstr("L0,0        3.544908       3.544908       3.544908"));
+    EXPECT_EQ(run.err, "");
+    const Output json =
+        test::lumo(dir, "hdr sh --irradiance --json '" + (dir / "white.exr").string() + "'");
+    ASSERT_EQ(json.exitCode, 0) << json.err;
+    EXPECT_THAT(json.out, testing::HasSubstr("\"kind\":\"irradiance\""));
+    EXPECT_THAT(json.out, testing::HasSubstr("\"negative_irradiance\":false"));
+}
+
+TEST(HdrSh, WarnsWhenIrradianceGoesNegative) {
+    test::ScratchDir dir;
+    image::Image sun(64, 32, 3);  // one bright texel: SH ringing makes irradiance negative
+    sun.setRgb(16, 10, glm::vec3(1e4f));
+    image::writeImage(dir / "sun.exr", sun);
+    const Output run = test::lumo(dir, "hdr sh '" + (dir / "sun.exr").string() + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_THAT(run.err, testing::HasSubstr("the SH irradiance goes negative"));
+}
+
+TEST(HdrSh, AspectRatioThatFitsNoProjectionIsAnError) {
+    test::ScratchDir dir;
+    image::writeImage(dir / "odd.exr", image::Image(300, 200, 3));
+    const Output run = test::lumo(dir, "hdr sh '" + (dir / "odd.exr").string() + "'");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_THAT(run.err, testing::HasSubstr((dir / "odd.exr").string()));
+    EXPECT_THAT(run.err, testing::HasSubstr("300x200"));
+}
+
+}  // namespace
+}  // namespace lumo

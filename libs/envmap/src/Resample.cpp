@@ -1,0 +1,101 @@
+#include "lumo/envmap/Resample.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "lumo/core/Error.h"
+#include "lumo/core/Parallel.h"
+#include "lumo/core/Progress.h"
+
+namespace lumo::envmap {
+
+glm::mat3 rotationFromYawPitchRoll(glm::vec3 degrees) {
+    const glm::vec3 r = degrees * (std::numbers::pi_v<float> / 180.0f);
+    const float cy = std::cos(r.x), sy = std::sin(r.x);
+    const float cp = std::cos(r.y), sp = std::sin(r.y);
+    const float cr = std::cos(r.z), sr = std::sin(r.z);
+    // GLM matrices are column-major: each glm::vec3 below is a column.
+    const glm::mat3 yaw(glm::vec3(cy, 0, -sy), glm::vec3(0, 1, 0), glm::vec3(sy, 0, cy));
+    const glm::mat3 pitch(glm::vec3(1, 0, 0), glm::vec3(0, cp, sp), glm::vec3(0, -sp, cp));
+    const glm::mat3 roll(glm::vec3(cr, sr, 0), glm::vec3(-sr, cr, 0), glm::vec3(0, 0, 1));
+    return yaw * pitch * roll;
+}
+
+int matchingSize(const MapLayout& layout, std::int64_t texels) {
+    const double t = static_cast<double>(std::max<std::int64_t>(texels, 1));
+    switch (layout.projection) {
+        case Projection::LatLong:  // size^2 / 2 texels
+            return std::max(2, 2 * static_cast<int>(std::lround(std::sqrt(2.0 * t) / 2.0)));
+        case Projection::Angular:
+        case Projection::MirrorBall:  // pi/4 size^2 texels show the sphere
+            return std::max(1,
+                            static_cast<int>(std::lround(std::sqrt(4.0 * t / std::numbers::pi))));
+        case Projection::Cube:
+            break;
+    }
+    return std::max(1, static_cast<int>(std::lround(std::sqrt(t / 6.0))));
+}
+
+image::Image resample(const Environment& source, const ResampleOptions& options) {
+    if (options.samples < 1 || options.samples > 16)
+        throw Error("samples per pixel side must be 1..16, got " + std::to_string(options.samples));
+    const int size =
+        options.size > 0 ? options.size : matchingSize(options.layout, source.texelCount());
+    if (options.layout.projection == Projection::LatLong && size % 2 != 0)
+        throw Error("a lat-long map's width must be even, got " + std::to_string(size));
+    const glm::ivec2 dims = mapImageSize(options.layout, size);
+    if (size <= 0 || static_cast<std::int64_t>(dims.x) * dims.y > image::kMaxPixels)
+        throw Error("output size " + std::to_string(dims.x) + "x" + std::to_string(dims.y) +
+                    " is out of range (at most " + std::to_string(image::kMaxPixels) + " pixels)");
+    const MapGeometry out(options.layout, dims.x, dims.y);
+    const glm::mat3 rotation = rotationFromYawPitchRoll(options.rotationDegrees);
+    const int n = options.samples;
+
+    image::Image result(dims.x, dims.y, 3);
+    if (options.layout.projection == Projection::LatLong &&
+        options.layout.latLong == LatLongConvention::OpenExr)
+        result.metadata().envmap = image::EnvmapKind::LatLong;
+    if (options.layout.projection == Projection::Cube &&
+        options.layout.cube == CubeLayout::ExrStack)
+        result.metadata().envmap = image::EnvmapKind::Cube;
+
+    Progress progress("project", static_cast<std::uint64_t>(dims.y));
+    parallelForRange(0, dims.y, 1, [&](std::int64_t begin, std::int64_t end) {
+        for (int y = static_cast<int>(begin); y < end; ++y) {
+            for (int x = 0; x < dims.x; ++x) {
+                const double omega = out.solidAngle(x, y);
+                if (omega <= 0) continue;
+                const float subOmega = static_cast<float>(omega) / (n * n);
+                glm::vec3 sum(0.0f);
+                int used = 0;
+                for (int j = 0; j < n; ++j) {
+                    for (int i = 0; i < n; ++i) {
+                        const glm::vec2 p(x + (i + 0.5f) / n, y + (j + 0.5f) / n);
+                        const auto d = out.direction(p);
+                        if (!d) continue;
+                        sum += source.radianceFiltered(rotation * *d, subOmega);
+                        ++used;
+                    }
+                }
+                if (used == 0) {
+                    // A rim pixel of a disc whose sub-sample grid misses the disc.
+                    const glm::vec2 c(0.5f * dims.x, 0.5f * dims.y);
+                    glm::vec2 p(x + 0.5f, y + 0.5f);
+                    p = c + (p - c) * (0.9999f * c.x / glm::length(p - c));
+                    if (const auto d = out.direction(p))
+                        sum = source.radiance(rotation * *d), used = 1;
+                }
+                if (used > 0) result.setRgb(x, y, sum / static_cast<float>(used));
+            }
+            if (options.progress) progress.advance();
+        }
+    });
+    if (options.progress) progress.finish();
+    return result;
+}
+
+}  // namespace lumo::envmap

@@ -1,0 +1,90 @@
+#include "lumo/scene/NodeTypes.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace lumo::scene {
+namespace {
+
+TEST(NodeTypes, HasAllVrml97NodesAndTheExtensions) {
+    int standard = 0, extensions = 0;
+    for (const NodeType* type : builtinNodeTypes()) (type->isExtension ? extensions : standard)++;
+    EXPECT_EQ(standard, 54);
+    EXPECT_EQ(extensions, 4);
+    for (const char* name : {"Anchor", "IndexedFaceSet", "WorldInfo", "Script", "HDRImageTexture",
+                             "HDRICubeMapTexture", "TexGen", "Teapot"})
+        EXPECT_NE(findNodeType(name), nullptr) << name;
+    EXPECT_EQ(findNodeType("transform"), nullptr);
+    EXPECT_EQ(findNodeType("ComposedCubeMapTexture"), nullptr);
+}
+
+TEST(NodeTypes, FieldsHaveTypesAccessAndDefaults) {
+    const NodeType& transform = *findNodeType("Transform");
+    const FieldSpec* translation = transform.findField("translation");
+    ASSERT_NE(translation, nullptr);
+    EXPECT_EQ(translation->type, FieldType::SFVec3f);
+    EXPECT_EQ(translation->access, FieldAccess::ExposedField);
+    const FieldSpec* rotation = transform.findField("rotation");
+    EXPECT_EQ(rotation->defaultValue.as<glm::vec4>(), glm::vec4(0, 0, 1, 0));
+    EXPECT_EQ(transform.findField("bboxSize")->defaultValue.as<glm::vec3>(), glm::vec3(-1));
+    EXPECT_EQ(transform.findField("addChildren")->access, FieldAccess::EventIn);
+
+    const NodeType& viewpoint = *findNodeType("Viewpoint");
+    EXPECT_EQ(viewpoint.findField("position")->defaultValue.as<glm::vec3>(), glm::vec3(0, 0, 10));
+    EXPECT_FLOAT_EQ(viewpoint.findField("fieldOfView")->defaultValue.as<float>(), 0.785398f);
+    const NodeType& nav = *findNodeType("NavigationInfo");
+    EXPECT_EQ(nav.findField("type")->defaultValue.as<std::vector<std::string>>(),
+              (std::vector<std::string>{"WALK", "ANY"}));
+    const NodeType& extrusion = *findNodeType("Extrusion");
+    EXPECT_EQ(extrusion.findField("crossSection")->defaultValue.size(), 5u);
+    EXPECT_EQ(findNodeType("Material")->findField("diffuseColor")->defaultValue.as<glm::vec3>(),
+              glm::vec3(0.8f));
+    EXPECT_EQ(findNodeType("Switch")->findField("whichChoice")->defaultValue.as<std::int32_t>(),
+              -1);
+}
+
+TEST(NodeTypes, ExtensionNodesHaveThePapersDefaults) {
+    const NodeType& hdr = *findNodeType("HDRImageTexture");
+    EXPECT_FLOAT_EQ(hdr.findField("exposure")->defaultValue.as<float>(), 1.0f);
+    EXPECT_TRUE(hdr.findField("repeatS")->defaultValue.as<bool>());
+    EXPECT_TRUE(hdr.findField("repeatT")->defaultValue.as<bool>());
+    EXPECT_EQ(hdr.findField("url")->type, FieldType::MFString);
+    const NodeType& cube = *findNodeType("HDRICubeMapTexture");
+    for (const char* face : {"right", "left", "top", "bottom", "front", "back"}) {
+        const std::string lower = std::string("url") + face;
+        std::string camel = lower;
+        camel[3] = static_cast<char>(camel[3] - 'a' + 'A');
+        ASSERT_NE(cube.findField(lower), nullptr) << lower;
+        EXPECT_EQ(cube.findField(camel), cube.findField(lower)) << camel;
+    }
+    EXPECT_FLOAT_EQ(cube.findField("exposure")->defaultValue.as<float>(), 1.0f);
+    EXPECT_EQ(findNodeType("TexGen")->findField("mode")->defaultValue.as<std::string>(),
+              "SPHERE_MAP");
+    EXPECT_EQ(findNodeType("Appearance")->findField("texgen")->type, FieldType::SFNode);
+    EXPECT_TRUE(findNodeType("Teapot")->fields.empty());
+}
+
+TEST(NodeTypes, RouteNamesOfExposedFields) {
+    const NodeType& material = *findNodeType("Material");
+    EXPECT_EQ(material.findEventIn("set_diffuseColor"), material.findField("diffuseColor"));
+    EXPECT_EQ(material.findEventOut("diffuseColor_changed"), material.findField("diffuseColor"));
+    const NodeType& box = *findNodeType("Box");
+    EXPECT_EQ(box.findEventIn("size"), nullptr);
+    EXPECT_EQ(box.findEventIn("set_size"), nullptr);
+    const NodeType& timer = *findNodeType("TimeSensor");
+    EXPECT_NE(timer.findEventOut("fraction_changed"), nullptr);
+    EXPECT_EQ(timer.findEventIn("fraction_changed"), nullptr);
+}
+
+TEST(NodeTypes, AccessNamesInBothSpellings) {
+    FieldAccess access{};
+    ASSERT_TRUE(fieldAccessFromName("inputOutput", access));
+    EXPECT_EQ(access, FieldAccess::ExposedField);
+    ASSERT_TRUE(fieldAccessFromName("eventOut", access));
+    EXPECT_STREQ(fieldAccessName(access), "eventOut");
+    EXPECT_FALSE(fieldAccessFromName("exposedfield", access));
+}
+
+}  // namespace
+}  // namespace lumo::scene
