@@ -17,9 +17,9 @@
 namespace lumo::fuzz {
 
 // Checks that every begin has its end (aborts on an unbalanced end), and touches every value.
-// With protoNodeDefaults it also asks for the nodes of PROTO interface defaults. The classic
-// parser's target runs without: with them it found unbalanced calls (fuzz_vrml_parser, 2026-12-15,
-// an EXTERNPROTO-style url after a PROTO interface with an SFNode field; not fixed yet).
+// With protoNodeDefaults it also asks for the nodes of PROTO interface defaults, as GraphBuilder
+// does (both scene-parser targets do; VrmlParser_test.FailedProtoNodeDefaultKeepsCallsBalanced
+// holds what it found first).
 class BalanceChecker final : public scene::ParserTarget {
 public:
     explicit BalanceChecker(bool protoNodeDefaults) : protoNodeDefaults_(protoNodeDefaults) {}

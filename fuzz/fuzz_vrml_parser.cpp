@@ -15,9 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto parse = [&](const std::string& t, lumo::scene::ParserTarget& target) {
         lumo::scene::parseVrml(t, "fuzz.wrl", target, limits);
     };
-    lumo::fuzz::parseBalanced(parse, text, false);
+    lumo::fuzz::parseBalanced(parse, text, true);
     // Without a header the parser stops at once; try the body as VRML97 and X3D too.
     for (const char* header : {"#VRML V2.0 utf8\n", "#X3D V3.3 utf8\n"})
-        lumo::fuzz::parseBalanced(parse, header + text, false);
+        lumo::fuzz::parseBalanced(parse, header + text, true);
     return 0;
 }

@@ -538,12 +538,14 @@ private:
                 const bool passOn = target_->wantsProtoNodeDefaults();
                 ParserTarget* saved = passOn ? target_ : std::exchange(target_, &silent);
                 if (passOn) target_->beginProtoNodeDefault(spec, lexer_.location(name));
+                // fieldValue leaves the node field open when the value fails part-way.
+                bool open = false;
                 try {
-                    bool open = false;
                     NodeType holder;
                     holder.name = "PROTO field";
                     fieldValue(holder, spec, name, open);
                 } catch (...) {
+                    if (open) target_->endNodeField();
                     target_ = saved;
                     if (passOn) target_->endProtoNodeDefault();
                     throw;

@@ -53,6 +53,12 @@ public:
     }
     void beginProtoBody() override { ++depth_; }
     void endProtoBody() override { --depth_; }
+    bool wantsProtoNodeDefaults() const override { return nodeDefaults; }
+    void beginProtoNodeDefault(const FieldSpec& spec, const SourceLocation&) override {
+        line("default " + spec.name + ":");
+        ++depth_;
+    }
+    void endProtoNodeDefault() override { --depth_; }
     void externProtoDeclaration(const NodeType& proto, const std::vector<std::string>& urls,
                                 const SourceLocation&) override {
         line("EXTERNPROTO " + proto.name + " urls " + std::to_string(urls.size()));
@@ -73,6 +79,8 @@ public:
     }
 
     std::vector<FieldValue> values;
+    // Ask for the nodes of PROTO interface defaults (as GraphBuilder does).
+    bool nodeDefaults = false;
     int depth() const { return depth_; }
 
 private:
@@ -92,9 +100,11 @@ struct Parsed {
     }
 };
 
-Parsed parse(const std::string& body, const char* header = "#VRML V2.0 utf8\n") {
+Parsed parse(const std::string& body, const char* header = "#VRML V2.0 utf8\n",
+             bool nodeDefaults = false) {
     const std::string text = header + body;
     Recorder recorder;
+    recorder.nodeDefaults = nodeDefaults;
     Parsed parsed;
     parsed.result = parseVrml(text, "room.wrl", recorder);
     parsed.log = recorder.log;
@@ -326,6 +336,24 @@ TEST(VrmlParser, ProtoDeclarationAndInstance) {
               "node Ball @8:1\n"
               "node Ball @9:1\n");
     EXPECT_EQ(p.result.declaredTypes.size(), 1u);
+}
+
+// Found by fuzz_vrml_parser: a node default that fails part-way (here the "node" go, then a
+// "]" where its "{" belongs) must still close the node field it opened.
+TEST(VrmlParser, FailedProtoNodeDefaultKeepsCallsBalanced) {
+    const Parsed p = parse(
+        "PROTO Ball [ field SFFloat r 1 field SFNode SFBool go ] \"e.wrl#E\"\n"
+        "DEF B Ball { r 2 }\n"
+        "Shape { }\n",
+        "#VRML V2.0 utf8\n", true);
+    EXPECT_EQ(p.diagnostics(),
+              "room.wrl:2:52: warning: unknown node type \"go\", skipped\n"
+              "room.wrl:2:55: expected \"{\", got \"]\"\n"
+              "room.wrl:3:7: warning: unknown node type \"Ball\", skipped\n");
+    EXPECT_EQ(p.log,
+              "default SFBool:\n"
+              "  SFBool:\n"
+              "node Shape @4:1\n");
 }
 
 TEST(VrmlParser, ProtoBodyHasItsOwnScopeAndChecksIs) {
