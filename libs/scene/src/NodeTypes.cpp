@@ -24,6 +24,8 @@ struct NodeSpec {
     const char* fields;
 };
 
+enum class TableKind : std::uint8_t { Vrml97, Extension, X3d };
+
 constexpr NodeSpec kVrml97[] = {
     {"Anchor",
      LUMO_GROUPING "e SFString description \"\" e MFString parameter [] e MFString url []"},
@@ -170,8 +172,80 @@ constexpr NodeSpec kExtensions[] = {
      "e MFString urlbottom [] e MFString urlfront [] e MFString urlback [] "
      "e SFFloat exposure 1.0"},
     {"TexGen", "e SFString mode \"SPHERE_MAP\""},
-    {"Teapot", ""},
+    // Castle Game Engine's Teapot fields (its corpus files use them); the paper's Teapot {} is
+    // the same node with the defaults.
+    {"Teapot",
+     "e SFVec3f size 3 3 3 f SFBool solid TRUE f SFBool manifold FALSE e SFNode texCoord NULL"},
 };
+
+// X3D nodes (ISO/IEC 19775-1, version 3.3 unless noted) that the corpus uses, without the
+// `metadata` field every X3D node has.
+#define LUMO_X3D_COMPOSED                                                                    \
+    "e MFNode attrib [] e SFNode color NULL e SFNode coord NULL e SFNode fogCoord NULL "     \
+    "e SFNode normal NULL e SFNode texCoord NULL f SFBool ccw TRUE f SFBool colorPerVertex " \
+    "TRUE f SFBool normalPerVertex TRUE f SFBool solid TRUE "
+#define LUMO_X3D_INDEX "i MFInt32 set_index f MFInt32 index [] "
+#define LUMO_X3D_TEXTURE "f SFNode textureProperties NULL "
+
+constexpr NodeSpec kX3d[] = {
+    {"BooleanToggle", "i SFBool set_boolean e SFBool toggle FALSE"},
+    {"BooleanTrigger", "i SFTime set_triggerTime o SFBool triggerTrue"},
+    {"ColorRGBA", "e MFColorRGBA color []"},
+    // X3D 4.0 names the faces backTexture, ...: accepted as aliases.
+    {"ComposedCubeMapTexture",
+     "e SFNode back NULL e SFNode bottom NULL e SFNode front NULL e SFNode left NULL "
+     "e SFNode right NULL e SFNode top NULL " LUMO_X3D_TEXTURE},
+    {"GeneratedCubeMapTexture", "e SFString update \"NONE\" f SFInt32 size 128 " LUMO_X3D_TEXTURE},
+    {"ImageCubeMapTexture", "e MFString url [] " LUMO_X3D_TEXTURE},
+    {"IndexedTriangleFanSet", LUMO_X3D_COMPOSED LUMO_X3D_INDEX},
+    {"IndexedTriangleSet", LUMO_X3D_COMPOSED LUMO_X3D_INDEX},
+    {"IndexedTriangleStripSet", LUMO_X3D_COMPOSED LUMO_X3D_INDEX},
+    {"KeySensor",
+     "e SFBool enabled TRUE o SFInt32 actionKeyPress o SFInt32 actionKeyRelease "
+     "o SFBool altKey o SFBool controlKey o SFBool isActive o SFString keyPress "
+     "o SFString keyRelease o SFBool shiftKey"},
+    {"MultiTexture",
+     "e SFFloat alpha 1 e SFColor color 1 1 1 e MFString function [] e MFString mode [] "
+     "e MFString source [] e MFNode texture []"},
+    {"MultiTextureCoordinate", "e MFNode texCoord []"},
+    {"Rectangle2D", "f SFVec2f size 2 2 f SFBool solid FALSE"},
+    {"TextureCoordinateGenerator", "e SFString mode \"SPHERE\" e MFFloat parameter []"},
+    {"TextureProperties",
+     "e SFFloat anisotropicDegree 1 e SFColorRGBA borderColor 0 0 0 0 e SFInt32 borderWidth 0 "
+     "e SFString boundaryModeR \"REPEAT\" e SFString boundaryModeS \"REPEAT\" "
+     "e SFString boundaryModeT \"REPEAT\" e SFString magnificationFilter \"FASTEST\" "
+     "e SFString minificationFilter \"FASTEST\" e SFString textureCompression \"FASTEST\" "
+     "e SFFloat texturePriority 0 f SFBool generateMipMaps FALSE"},
+    {"TriangleFanSet", LUMO_X3D_COMPOSED "e MFInt32 fanCount []"},
+    {"TriangleSet", LUMO_X3D_COMPOSED},
+    {"TriangleStripSet", LUMO_X3D_COMPOSED "e MFInt32 stripCount []"},
+    // X3D 4.0.
+    {"UnlitMaterial",
+     "e SFColor emissiveColor 1 1 1 e SFNode emissiveTexture NULL "
+     "e SFString emissiveTextureMapping \"\" e SFFloat normalScale 1 "
+     "e SFNode normalTexture NULL e SFString normalTextureMapping \"\" "
+     "e SFFloat transparency 0"},
+};
+
+// Fields X3D adds to VRML97 nodes. VRML97 files may use them too: they mean what VRML97 does
+// when left at their defaults (a DirectionalLight lights its siblings, Point and Spot lights
+// light everything).
+constexpr NodeSpec kX3dAdditions[] = {
+    {"Box", "f SFBool solid TRUE"},
+    {"Cone", "f SFBool solid TRUE"},
+    {"Cylinder", "f SFBool solid TRUE"},
+    {"Sphere", "f SFBool solid TRUE"},
+    {"DirectionalLight", "e SFBool global FALSE"},
+    {"PointLight", "e SFBool global TRUE"},
+    {"SpotLight", "e SFBool global TRUE"},
+    {"ImageTexture", LUMO_X3D_TEXTURE},
+    {"MovieTexture", LUMO_X3D_TEXTURE},
+    {"PixelTexture", LUMO_X3D_TEXTURE},
+};
+
+#undef LUMO_X3D_COMPOSED
+#undef LUMO_X3D_INDEX
+#undef LUMO_X3D_TEXTURE
 
 #undef LUMO_BBOX
 #undef LUMO_GROUPING
@@ -192,12 +266,9 @@ bool accessFromCode(std::string_view code, FieldAccess& access) {
     return true;
 }
 
-NodeType buildType(const NodeSpec& spec, bool extension) {
-    NodeType type;
-    type.name = spec.name;
-    type.isExtension = extension;
-    type.acceptsFieldDeclarations = type.name == "Script";
-    Lexer lexer(spec.fields, std::string("NodeTypes:") + spec.name);
+// Appends the declarations of `fields` to `type`.
+void readFields(NodeType& type, const char* fields) {
+    Lexer lexer(fields, std::string("NodeTypes:") + type.name);
     while (lexer.peek().kind != TokenKind::End) {
         FieldSpec field;
         const Token access = lexer.next();
@@ -211,9 +282,29 @@ NodeType buildType(const NodeSpec& spec, bool extension) {
                                               : defaultFieldValue(field.type);
         type.fields.push_back(std::move(field));
     }
-    // X3D renamed these two MFNode fields.
-    if (type.name == "Switch") type.fields[0].alias = "children";
-    if (type.name == "LOD") type.fields[0].alias = "children";
+}
+
+void setAlias(NodeType& type, std::string_view field, std::string alias) {
+    for (FieldSpec& spec : type.fields)
+        if (spec.name == field) spec.alias = std::move(alias);
+}
+
+NodeType buildType(const NodeSpec& spec, TableKind origin) {
+    NodeType type;
+    type.name = spec.name;
+    type.isExtension = origin == TableKind::Extension;
+    type.isX3d = origin == TableKind::X3d;
+    type.acceptsFieldDeclarations = type.name == "Script";
+    readFields(type, spec.fields);
+    for (const NodeSpec& addition : kX3dAdditions)
+        if (type.name == addition.name) readFields(type, addition.fields);
+    // X3D renamed these MFNode and SFBool fields; X3D 4.0 the cube-map faces.
+    if (type.name == "Switch") setAlias(type, "choice", "children");
+    if (type.name == "LOD") setAlias(type, "level", "children");
+    if (type.name == "Collision") setAlias(type, "collide", "enabled");
+    if (type.name == "ComposedCubeMapTexture")
+        for (const char* face : {"back", "bottom", "front", "left", "right", "top"})
+            setAlias(type, face, std::string(face) + "Texture");
     if (type.name == "HDRICubeMapTexture")
         for (FieldSpec& field : type.fields)
             if (field.name.starts_with("url") && field.name.size() > 3)
@@ -229,9 +320,11 @@ struct Table {
 
     Table() {
         for (const NodeSpec& spec : kVrml97)
-            storage.push_back(std::make_unique<NodeType>(buildType(spec, false)));
+            storage.push_back(std::make_unique<NodeType>(buildType(spec, TableKind::Vrml97)));
         for (const NodeSpec& spec : kExtensions)
-            storage.push_back(std::make_unique<NodeType>(buildType(spec, true)));
+            storage.push_back(std::make_unique<NodeType>(buildType(spec, TableKind::Extension)));
+        for (const NodeSpec& spec : kX3d)
+            storage.push_back(std::make_unique<NodeType>(buildType(spec, TableKind::X3d)));
         byName.reserve(storage.size() * 2);
         for (const auto& type : storage) {
             sorted.push_back(type.get());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -106,14 +107,20 @@ private:
 
     // --- traversal ----------------------------------------------------------------------------
 
-    // A grouping node's children: its DirectionalLights first light every child (4.6.7).
+    static bool isLight(const Node& node) {
+        const std::string& type = node.type->name;
+        return type == "DirectionalLight" || type == "PointLight" || type == "SpotLight";
+    }
+
+    // A grouping node's children: its DirectionalLights first light every child (4.6.7), as do
+    // X3D lights with global FALSE.
     void traverseChildren(const SceneGraph& graph, const std::vector<NodeHandle>& list,
                           const glm::mat4& world, std::vector<std::uint32_t> lights) {
         for (NodeHandle child : list) {
             const NodeHandle resolved = graph.resolve(child);
             if (resolved.isNull()) continue;
             const Node& node = graph.node(resolved);
-            if (node.type->name == "DirectionalLight" && value<bool>(node, "on"))
+            if (isLight(node) && !value<bool>(node, "global") && value<bool>(node, "on"))
                 lights.push_back(addLight(node, world));
         }
         for (NodeHandle child : list) traverseNode(graph, child, world, lights);
@@ -143,8 +150,11 @@ private:
             traverseInline(graph, node, world, lights);
         } else if (type == "Shape") {
             addShape(graph, node, world, lights);
-        } else if (type == "PointLight" || type == "SpotLight") {
-            if (value<bool>(node, "on")) globalLights_.push_back(addLight(node, world));
+        } else if (isLight(node)) {
+            // X3D's global (TRUE for Point and Spot lights, as VRML97 has them); scoped lights
+            // were added by the parent (traverseChildren).
+            if (value<bool>(node, "global") && value<bool>(node, "on"))
+                globalLights_.push_back(addLight(node, world));
         } else if (&graph == main_) {
             bindable(graph, node, world);
         }
@@ -326,6 +336,14 @@ private:
         bool lit = false;
         shape.material = unlitMaterial();
         if (!appearance.isNull()) lit = applyAppearance(graph, graph.node(appearance), shape);
+        // X3D's TextureCoordinateGenerator in the geometry's texCoord, unless a TexGen said.
+        if (const FieldValue* texCoord = geometry.field("texCoord");
+            texCoord && shape.texGen == TexGenMode::None) {
+            const NodeHandle generator = graph.resolve(texCoord->as<NodeHandle>());
+            if (!generator.isNull() &&
+                graph.node(generator).type->name == "TextureCoordinateGenerator")
+                shape.texGen = texGenMode(graph.node(generator));
+        }
         if (shape.solid >= 0)
             scene_.solids[static_cast<std::size_t>(shape.solid)].material = shape.material;
         if (lit) shape.lights = lights;
@@ -380,7 +398,8 @@ private:
         if (mode == "CUBE_MAP" || mode == "CUBEMAP" || mode == "REFLECTION_MAP" ||
             mode == "WORLDSPACEREFLECTIONVECTOR")
             return TexGenMode::CubeMap;
-        warn(node.location, "TexGen.mode \"" + mode + "\" is not known, no texture generation");
+        warn(node.location,
+             node.type->name + ".mode \"" + mode + "\" is not supported, no texture generation");
         return TexGenMode::None;
     }
 
@@ -470,6 +489,21 @@ private:
                 texture.faces[static_cast<std::size_t>(face)] =
                     loadImage(node, type + "." + fields[face],
                               value<std::vector<std::string>>(node, fields[face]));
+        } else if (type == "ComposedCubeMapTexture") {
+            texture.kind = TextureKind::CubeMap;
+            texture.name = type;
+            // Faces named and ordered as HDRICubeMapTexture's, each an ImageTexture or a
+            // PixelTexture (X3D 18.4.1).
+            const char* fields[6] = {"right", "left", "top", "bottom", "back", "front"};
+            for (int face = 0; face < 6; ++face)
+                texture.faces[static_cast<std::size_t>(face)] =
+                    composedFace(graph, node, fields[face]);
+        } else if (type == "ImageCubeMapTexture" || type == "GeneratedCubeMapTexture") {
+            warn(node.location, type + " is not supported yet (" +
+                                    (type == "ImageCubeMapTexture" ? "DDS cube files"
+                                                                   : "cube maps rendered live") +
+                                    "), shape drawn untextured");
+            made = false;
         } else if (type == "MovieTexture") {
             warn(node.location, "MovieTexture is not supported yet, shape drawn untextured");
             made = false;
@@ -488,6 +522,21 @@ private:
                         "more than " + std::to_string(options_.maxTextures) + " textures");
         scene_.textures.push_back(std::move(texture));
         return textures_[key] = static_cast<int>(scene_.textures.size() - 1);
+    }
+
+    // One face of a ComposedCubeMapTexture: nullptr (with a warning) unless it loads.
+    std::shared_ptr<const image::Image> composedFace(const SceneGraph& graph, const Node& cube,
+                                                     const char* field) {
+        const NodeHandle handle = graph.resolve(value<NodeHandle>(cube, field));
+        if (handle.isNull()) return nullptr;
+        const Node& face = graph.node(handle);
+        const std::string what = cube.type->name + "." + field;
+        if (face.type->name == "ImageTexture")
+            return loadImage(face, what, value<std::vector<std::string>>(face, "url"));
+        if (face.type->name == "PixelTexture") return pixelImage(face);
+        warn(face.location, what + " is a " + face.type->name +
+                                ", expected ImageTexture or PixelTexture; face left empty");
+        return nullptr;
     }
 
     // 5.5 SFImage: rows bottom to top, one integer per pixel; 8-bit values, sRGB-decoded
@@ -552,6 +601,57 @@ private:
         return static_cast<int>(scene_.solids.size() - 1);
     }
 
+    static std::optional<TriangleSetKind> triangleSetKind(const std::string& type) {
+        if (type == "TriangleSet" || type == "IndexedTriangleSet")
+            return TriangleSetKind::Triangles;
+        if (type == "TriangleStripSet" || type == "IndexedTriangleStripSet")
+            return TriangleSetKind::Strips;
+        if (type == "TriangleFanSet" || type == "IndexedTriangleFanSet")
+            return TriangleSetKind::Fans;
+        return std::nullopt;
+    }
+
+    TriangleMesh triangleSetGeometry(const SceneGraph& graph, const Node& node,
+                                     TriangleSetKind kind, std::vector<std::string>& messages) {
+        const auto coord = nodeValues<glm::vec3>(graph, node, "coord", "point");
+        const auto normal = nodeValues<glm::vec3>(graph, node, "normal", "vector");
+        const auto texCoord = nodeValues<glm::vec2>(graph, node, "texCoord", "point");
+        const auto color = nodeColors(graph, node, messages);
+        TriangleSetInput input;
+        input.kind = kind;
+        input.coord = coord;
+        input.indexed = node.type->name.starts_with("Indexed");
+        std::vector<std::int32_t> index, counts;
+        if (input.indexed) index = value<std::vector<std::int32_t>>(node, "index");
+        if (const FieldValue* c =
+                node.field(kind == TriangleSetKind::Strips ? "stripCount" : "fanCount"))
+            counts = c->as<std::vector<std::int32_t>>();
+        input.index = index;
+        input.counts = counts;
+        input.normal = normal;
+        input.normalPerVertex = value<bool>(node, "normalPerVertex");
+        input.texCoord = texCoord;
+        input.color = color;
+        input.colorPerVertex = value<bool>(node, "colorPerVertex");
+        input.ccw = value<bool>(node, "ccw");
+        input.solid = value<bool>(node, "solid");
+        return triangleSetMesh(input, messages);
+    }
+
+    // The geometry's Color or X3D ColorRGBA colours (whose alpha lumo does not use yet).
+    std::vector<glm::vec3> nodeColors(const SceneGraph& graph, const Node& node,
+                                      std::vector<std::string>& messages) {
+        const NodeHandle handle = graph.resolve(value<NodeHandle>(node, "color"));
+        if (!handle.isNull() && graph.node(handle).type->name == "ColorRGBA") {
+            messages.push_back("ColorRGBA alpha is not used yet, colours drawn opaque");
+            std::vector<glm::vec3> rgb;
+            for (const glm::vec4& c : value<std::vector<glm::vec4>>(graph.node(handle), "color"))
+                rgb.emplace_back(c);
+            return rgb;
+        }
+        return nodeValues<glm::vec3>(graph, node, "color", "color");
+    }
+
     // Fills shape.mesh / lines / solid; false (with a warning) when the geometry is not drawn.
     bool addGeometry(const SceneGraph& graph, NodeHandle handle, const Node& node, Shape& shape) {
         const std::string& type = node.type->name;
@@ -603,12 +703,17 @@ private:
                 coneMesh(value<float>(node, "bottomRadius"), value<float>(node, "height"),
                          value<bool>(node, "side"), value<bool>(node, "bottom"), options_.quality);
         } else if (type == "Teapot") {
-            mesh = teapotMesh(glm::vec3(3.0f), options_.quality);
+            mesh = teapotMesh(value<glm::vec3>(node, "size"), options_.quality);
+            // The patches leave gaps, so the mesh is never solid unless the file says so.
+            mesh.solid = node.given[static_cast<std::size_t>(node.fieldIndex("solid"))] &&
+                         value<bool>(node, "solid");
+        } else if (const auto kind = triangleSetKind(type)) {
+            mesh = triangleSetGeometry(graph, node, *kind, messages);
         } else if (type == "IndexedFaceSet") {
             const auto coord = nodeValues<glm::vec3>(graph, node, "coord", "point");
             const auto normal = nodeValues<glm::vec3>(graph, node, "normal", "vector");
             const auto texCoord = nodeValues<glm::vec2>(graph, node, "texCoord", "point");
-            const auto color = nodeValues<glm::vec3>(graph, node, "color", "color");
+            const auto color = nodeColors(graph, node, messages);
             IndexedFaceSetInput input;
             input.coord = coord;
             input.coordIndex = value<std::vector<std::int32_t>>(node, "coordIndex");
@@ -683,6 +788,7 @@ private:
             warn(node.location, type + " is not a geometry lumo renders, shape skipped");
             return false;
         }
+        if (primitive) mesh.solid = value<bool>(node, "solid");  // X3D's field, TRUE in VRML97
         geometryWarnings(node, messages);
         scene_.meshes.push_back(std::move(mesh));
         shape.mesh = meshes_[key] = static_cast<int>(scene_.meshes.size() - 1);

@@ -696,8 +696,21 @@ std::string extensionLibraryText(WriteEncoding encoding) {
            "{\n"
            "  Group { }\n"
            "}\n"
-           "# The teapot as a unit sphere.\n"
-           "PROTO Teapot [ ]\n"
+           "# The teapot as a unit sphere (size and the rest are not applied).\n"
+           "PROTO Teapot [\n"
+           "  " +
+           exposed +
+           " SFVec3f size 3 3 3\n"
+           "  " +
+           field +
+           " SFBool solid TRUE\n"
+           "  " +
+           field +
+           " SFBool manifold FALSE\n"
+           "  " +
+           exposed +
+           " SFNode texCoord NULL\n"
+           "]\n"
            "{\n"
            "  Sphere { }\n"
            "}\n"

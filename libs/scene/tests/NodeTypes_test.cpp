@@ -8,15 +8,39 @@ namespace lumo::scene {
 namespace {
 
 TEST(NodeTypes, HasAllVrml97NodesAndTheExtensions) {
-    int standard = 0, extensions = 0;
-    for (const NodeType* type : builtinNodeTypes()) (type->isExtension ? extensions : standard)++;
+    int standard = 0, extensions = 0, x3d = 0;
+    for (const NodeType* type : builtinNodeTypes())
+        (type->isExtension ? extensions : type->isX3d ? x3d : standard)++;
     EXPECT_EQ(standard, 54);
     EXPECT_EQ(extensions, 4);
+    EXPECT_EQ(x3d, 19);
     for (const char* name : {"Anchor", "IndexedFaceSet", "WorldInfo", "Script", "HDRImageTexture",
                              "HDRICubeMapTexture", "TexGen", "Teapot"})
         EXPECT_NE(findNodeType(name), nullptr) << name;
     EXPECT_EQ(findNodeType("transform"), nullptr);
-    EXPECT_EQ(findNodeType("ComposedCubeMapTexture"), nullptr);
+    EXPECT_EQ(findNodeType("MetadataString"), nullptr);
+}
+
+TEST(NodeTypes, X3dNodesAndFieldsWithTheirDefaultsAndNewNames) {
+    const NodeType& generator = *findNodeType("TextureCoordinateGenerator");
+    EXPECT_TRUE(generator.isX3d);
+    EXPECT_EQ(generator.findField("mode")->defaultValue.as<std::string>(), "SPHERE");
+    const NodeType& composed = *findNodeType("ComposedCubeMapTexture");
+    EXPECT_EQ(composed.findField("backTexture"), composed.findField("back"));
+    EXPECT_EQ(composed.findField("topTexture")->type, FieldType::SFNode);
+    const NodeType& triangles = *findNodeType("IndexedTriangleSet");
+    EXPECT_EQ(triangles.findField("index")->type, FieldType::MFInt32);
+    EXPECT_TRUE(triangles.findField("normalPerVertex")->defaultValue.as<bool>());
+    EXPECT_EQ(findNodeType("ColorRGBA")->findField("color")->type, FieldType::MFColorRGBA);
+    EXPECT_FALSE(findNodeType("DirectionalLight")->findField("global")->defaultValue.as<bool>());
+    EXPECT_TRUE(findNodeType("PointLight")->findField("global")->defaultValue.as<bool>());
+    EXPECT_TRUE(findNodeType("SpotLight")->findField("global")->defaultValue.as<bool>());
+    EXPECT_TRUE(findNodeType("Cylinder")->findField("solid")->defaultValue.as<bool>());
+    const NodeType& collision = *findNodeType("Collision");
+    EXPECT_EQ(collision.findField("enabled"), collision.findField("collide"));
+    EXPECT_EQ(findNodeType("Teapot")->findField("size")->defaultValue.as<glm::vec3>(),
+              glm::vec3(3.0f));
+    EXPECT_FALSE(findNodeType("Teapot")->isX3d);
 }
 
 TEST(NodeTypes, FieldsHaveTypesAccessAndDefaults) {
@@ -62,7 +86,9 @@ TEST(NodeTypes, ExtensionNodesHaveThePapersDefaults) {
     EXPECT_EQ(findNodeType("TexGen")->findField("mode")->defaultValue.as<std::string>(),
               "SPHERE_MAP");
     EXPECT_EQ(findNodeType("Appearance")->findField("texgen")->type, FieldType::SFNode);
-    EXPECT_TRUE(findNodeType("Teapot")->fields.empty());
+    // The paper's Teapot {} has no fields; Castle Game Engine's (which the corpus uses) adds
+    // size 3 3 3, solid, manifold and texCoord, with defaults that leave Teapot {} unchanged.
+    EXPECT_EQ(findNodeType("Teapot")->fields.size(), 4u);
 }
 
 TEST(NodeTypes, RouteNamesOfExposedFields) {

@@ -1,10 +1,13 @@
 // The built-in node types: every VRML97 node (ISO/IEC 14772-1 clause 6, 54 nodes) with each
 // field's name, type, access and default, plus the HDR extension nodes of the paper
-// (HDRImageTexture, HDRICubeMapTexture, TexGen, Teapot, and Appearance.texgen).
-// X3D-only nodes (ComposedCubeMapTexture, TextureCoordinateGenerator, MetadataString, ...) and
-// X3D-only fields (metadata, Viewpoint.centerOfRotation, ...) are not in the table yet: the
-// parser reports them as unknown. X3D's new names Switch.children (choice) and LOD.children
-// (level) are accepted as aliases.
+// (HDRImageTexture, HDRICubeMapTexture, TexGen, Teapot, and Appearance.texgen), plus the X3D
+// nodes the corpus uses (ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture,
+// TextureCoordinateGenerator, the six triangle sets, ColorRGBA, KeySensor, MultiTexture,
+// TextureProperties, ...) and the X3D fields of VRML97 nodes (lights' `global`, the primitives'
+// `solid`, `textureProperties`). Not in the table: the `metadata` field and Metadata* nodes, and
+// the rest of X3D; the parser reports them as unknown. X3D's new names are aliases:
+// Switch.children (choice), LOD.children (level), Collision.enabled (collide), and X3D 4.0's
+// ComposedCubeMapTexture.backTexture (back) and the other faces.
 #pragma once
 
 #include <cstdint>
@@ -52,6 +55,8 @@ struct NodeType {
     bool isProto = false;
     // Not in ISO/IEC 14772-1: the paper's HDR nodes and Teapot.
     bool isExtension = false;
+    // An X3D node (ISO/IEC 19775-1) that VRML97 does not have.
+    bool isX3d = false;
     // Script: its body may declare further fields.
     bool acceptsFieldDeclarations = false;
     // Fields declared (in a PROTO interface or a Script) with an X3D type lumo does not read yet

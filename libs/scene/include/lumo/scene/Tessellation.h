@@ -70,6 +70,38 @@ struct IndexedFaceSetInput {
 TriangleMesh indexedFaceSetMesh(const IndexedFaceSetInput& input,
                                 std::vector<std::string>& warnings);
 
+// X3D's triangle sets (ISO/IEC 19775-1, 11.4: TriangleSet, TriangleStripSet, TriangleFanSet and
+// their Indexed forms) as the IndexedFaceSet of their triangles, so they share its normals,
+// colours and default texture coordinates. Vertex i of the set (the i-th index, or the i-th
+// coord when not indexed) takes coord, color, normal and texCoord i; colorPerVertex FALSE and
+// normalPerVertex FALSE take one value per triangle. Normals not given are the average over
+// the triangles that share a vertex (normalPerVertex TRUE; shared by index, so a TriangleSet is
+// faceted) or the face normal (FALSE). Strips alternate their winding so that every triangle
+// keeps the strip's orientation; fans turn around their first vertex. Left over: indices or
+// coords short of a whole triangle (a warning), strips and fans of fewer than 3 vertices (a
+// warning each).
+enum class TriangleSetKind : std::uint8_t { Triangles, Strips, Fans };
+struct TriangleSetInput {
+    TriangleSetKind kind = TriangleSetKind::Triangles;
+    std::span<const glm::vec3> coord;
+    // Indexed sets: `index` (strips and fans end at -1); the others use coord in order, strips
+    // and fans cut by `counts` (stripCount, fanCount).
+    bool indexed = false;
+    std::span<const std::int32_t> index;
+    std::span<const std::int32_t> counts;
+    std::span<const glm::vec3> normal;
+    bool normalPerVertex = true;
+    std::span<const glm::vec2> texCoord;
+    std::span<const glm::vec3> color;
+    bool colorPerVertex = true;
+    bool ccw = true;
+    bool solid = true;
+};
+// The triangles as IndexedFaceSet coordIndex entries (three vertex numbers and -1 each).
+std::vector<std::int32_t> triangleSetFaces(const TriangleSetInput& input,
+                                           std::vector<std::string>& warnings);
+TriangleMesh triangleSetMesh(const TriangleSetInput& input, std::vector<std::string>& warnings);
+
 // 6.15 ElevationGrid: xDimension x zDimension heights, row by row along +Z.
 struct ElevationGridInput {
     std::int32_t xDimension = 0;

@@ -1,0 +1,133 @@
+// The SceneBuilder on X3D's nodes and fields (NodeTypes.h lists them).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "lumo/scene/SceneBuilder.h"
+
+namespace lumo::scene {
+namespace {
+
+struct X3dBuild {
+    RenderScene scene;
+    std::string messages;
+};
+
+X3dBuild buildX3d(const std::string& body) {
+    const LoadedSceneGraph loaded = loadSceneGraphFromText("#X3D V3.3 utf8\n" + body, "x.x3dv");
+    std::vector<Diagnostic> diagnostics = loaded.graph.diagnostics;
+    X3dBuild built;
+    built.scene = buildRenderScene(loaded.graph, {}, diagnostics);
+    for (const Diagnostic& d : diagnostics) built.messages += d.str() + "\n";
+    return built;
+}
+
+const char* kLitBox =
+    "Shape { appearance Appearance { material Material { } } geometry Box { } }\n";
+
+TEST(SceneBuilderX3d, GlobalFieldDecidesTheScopeOfEveryLightType) {
+    const X3dBuild b = buildX3d(std::string("NavigationInfo { headlight FALSE }\n") +
+                                "Group { children [ PointLight { global FALSE }\n"
+                                "  DirectionalLight { global TRUE }\n" +
+                                kLitBox + "] }\n" + kLitBox);
+    ASSERT_EQ(b.scene.shapes.size(), 2u);
+    ASSERT_EQ(b.scene.lights.size(), 2u);
+    const auto typeOf = [&](std::uint32_t i) { return b.scene.lights[i].type; };
+    // Inside the group: both lights. Outside: only the global directional light.
+    EXPECT_EQ(b.scene.shapes[0].lights.size(), 2u);
+    ASSERT_EQ(b.scene.shapes[1].lights.size(), 1u);
+    EXPECT_EQ(typeOf(b.scene.shapes[1].lights[0]), LightType::Directional);
+    EXPECT_EQ(b.messages, "");
+}
+
+TEST(SceneBuilderX3d, TriangleSetsTessellate) {
+    const X3dBuild b = buildX3d(
+        "Shape { geometry IndexedTriangleSet { index [0 1 2 2 1 3]\n"
+        "  coord Coordinate { point [0 0 0, 1 0 0, 0 1 0, 1 1 0] } } }\n"
+        "Shape { geometry TriangleStripSet { stripCount [4] solid FALSE\n"
+        "  coord Coordinate { point [0 0 0, 1 0 0, 0 1 0, 1 1 0] } } }\n"
+        "Shape { geometry IndexedTriangleFanSet { index [0 1 2 3 -1]\n"
+        "  coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] } } }\n");
+    ASSERT_EQ(b.scene.shapes.size(), 3u);
+    for (const Shape& shape : b.scene.shapes)
+        EXPECT_EQ(b.scene.meshes[static_cast<std::size_t>(shape.mesh)].triangleCount(), 2u);
+    EXPECT_FALSE(b.scene.meshes[static_cast<std::size_t>(b.scene.shapes[1].mesh)].solid);
+    EXPECT_EQ(b.messages, "");
+}
+
+TEST(SceneBuilderX3d, TextureCoordinateGeneratorModesBecomeTexGen) {
+    const X3dBuild b = buildX3d(
+        "Shape { geometry Teapot { texCoord TextureCoordinateGenerator { mode \"SPHERE\" } } }\n"
+        "Shape { geometry Teapot { texCoord TextureCoordinateGenerator {\n"
+        "  mode \"WORLDSPACEREFLECTIONVECTOR\" } } }\n"
+        "Shape { geometry Teapot { texCoord TextureCoordinateGenerator { mode \"COORD\" } } }\n");
+    ASSERT_EQ(b.scene.shapes.size(), 3u);
+    EXPECT_EQ(b.scene.shapes[0].texGen, TexGenMode::SphereMap);
+    EXPECT_EQ(b.scene.shapes[1].texGen, TexGenMode::CubeMap);
+    EXPECT_EQ(b.scene.shapes[2].texGen, TexGenMode::None);
+    EXPECT_EQ(b.messages,
+              "x.x3dv:5:36: warning: TextureCoordinateGenerator.mode \"COORD\" is not supported, "
+              "no texture generation\n");
+}
+
+TEST(SceneBuilderX3d, ComposedCubeMapTextureTakesSixFacesInEitherSpelling) {
+    // Face f is a 1x1 grey PixelTexture of value 0x10 * (f + 1), so the order can be checked.
+    const auto composed = [](bool x3d4) {
+        std::string text = "Shape { appearance Appearance { texture ComposedCubeMapTexture {\n";
+        const char* faces[6] = {"right", "left", "top", "bottom", "back", "front"};
+        for (int f = 0; f < 6; ++f)
+            text += std::string(faces[f]) + (x3d4 ? "Texture" : "") +
+                    " PixelTexture { image 1 1 1 " + std::to_string(0x10 * (f + 1)) + " }\n";
+        return text + "} } geometry Sphere { } }\n";
+    };
+    for (const bool x3d4 : {false, true}) {
+        const X3dBuild b = buildX3d(composed(x3d4));
+        ASSERT_EQ(b.scene.textures.size(), 1u) << b.messages;
+        const Texture& cube = b.scene.textures[0];
+        EXPECT_EQ(cube.kind, TextureKind::CubeMap);
+        for (int f = 1; f < 6; ++f) {
+            ASSERT_NE(cube.faces[static_cast<std::size_t>(f)], nullptr);
+            EXPECT_GT(cube.faces[static_cast<std::size_t>(f)]->at(0, 0, 0),
+                      cube.faces[static_cast<std::size_t>(f - 1)]->at(0, 0, 0));
+        }
+        EXPECT_EQ(b.messages, "");
+    }
+}
+
+TEST(SceneBuilderX3d, UnsupportedCubeMapsAndColorRgbaAlphaAreWarnings) {
+    const X3dBuild b = buildX3d(
+        "Shape { appearance Appearance { texture ImageCubeMapTexture { url \"sky.dds\" } }\n"
+        "  geometry Sphere { } }\n"
+        "Shape { geometry IndexedFaceSet { coordIndex [0 1 2] colorPerVertex FALSE\n"
+        "  color ColorRGBA { color [1 0 0 0.5] }\n"
+        "  coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } } }\n");
+    EXPECT_EQ(b.messages,
+              "x.x3dv:2:41: warning: ImageCubeMapTexture is not supported yet (DDS cube files), "
+              "shape drawn untextured\n"
+              "x.x3dv:4:18: warning: IndexedFaceSet: ColorRGBA alpha is not used yet, colours "
+              "drawn opaque\n");
+    ASSERT_EQ(b.scene.shapes.size(), 2u);
+    const TriangleMesh& mesh = b.scene.meshes[static_cast<std::size_t>(b.scene.shapes[1].mesh)];
+    ASSERT_EQ(mesh.colors.size(), 3u);
+    EXPECT_EQ(mesh.colors[0], glm::vec3(1, 0, 0));
+}
+
+TEST(SceneBuilderX3d, TeapotSizeScalesItsBounds) {
+    // teapotMesh scales uniformly to fit the size: twice the size, twice the extent.
+    const auto width = [](const std::string& size) {
+        const X3dBuild b = buildX3d("Shape { geometry Teapot { " + size + " } }\n");
+        float minX = 1e9f, maxX = -1e9f;
+        for (const glm::vec3& p : b.scene.meshes.at(0).positions) {
+            minX = std::min(minX, p.x);
+            maxX = std::max(maxX, p.x);
+        }
+        EXPECT_FALSE(b.scene.meshes.at(0).solid);  // solid not given: the patches leave gaps
+        return maxX - minX;
+    };
+    EXPECT_NEAR(width("size 6 6 6"), 2.0f * width(""), 1e-4f);
+}
+
+}  // namespace
+}  // namespace lumo::scene
