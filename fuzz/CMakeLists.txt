@@ -26,6 +26,11 @@ add_executable(fuzz_x3d_xml fuzz_x3d_xml.cpp)
 target_link_libraries(fuzz_x3d_xml PRIVATE lumo::scene lumo_options)
 target_link_options(fuzz_x3d_xml PRIVATE -fsanitize=fuzzer)
 
-# Every fuzz target, without the rest of the tree (./run test builds just these).
+# The VRML97 / X3D classic writer: parse -> write -> parse round trips (libs/scene).
+add_executable(fuzz_vrml_writer fuzz_vrml_writer.cpp)
+target_link_libraries(fuzz_vrml_writer PRIVATE lumo::scene lumo_options)
+target_link_options(fuzz_vrml_writer PRIVATE -fsanitize=fuzzer)
+
+# Every fuzz target, without the rest of the tree.
 add_custom_target(fuzzers DEPENDS fuzz_rgbe fuzz_pfm fuzz_exr fuzz_tiff fuzz_vrml_lexer
-    fuzz_vrml_parser fuzz_x3d_xml)
+    fuzz_vrml_parser fuzz_x3d_xml fuzz_vrml_writer)
