@@ -15,7 +15,7 @@ echo "== GGX chain of grace (1024x512 lat-long), 256-pixel faces: lumo vs cmgen"
 hyperfine --warmup 1 --runs 3 --export-json "$out/times.json" \
     -n lumo "$bin/lumo hdr convolve $map $out/lumo.hdr --ggx-chain --size 256" \
     -n cmgen "cmgen -q -s 256 -f hdr --ibl-ld=$out/cmgen $map"
-python3 - "$out/times.json" <<'PY'
+/usr/bin/python3 - "$out/times.json" <<'PY'
 import json, sys
 r = {x["command"]: x["median"] for x in json.load(open(sys.argv[1]))["results"]}
 print(f"median s: lumo {r['lumo']:.4f}, cmgen {r['cmgen']:.4f}; "

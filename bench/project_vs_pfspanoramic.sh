@@ -18,7 +18,7 @@ hyperfine --warmup 2 --runs 10 --export-json "$out/times.json" \
     -n "lumo --samples 1" "$bin/lumo hdr project $probe $out/lumo1.hdr --to latlong --size 512 --samples 1" \
     -n pfspanoramic "$pfs" \
     -n "pfspanoramic --interpolate --oversample 4" "$pfs_interp"
-python3 - "$out/times.json" <<'PY'
+/usr/bin/python3 - "$out/times.json" <<'PY'
 import json, sys
 r = {x["command"]: x["median"] for x in json.load(open(sys.argv[1]))["results"]}
 for mine in ("lumo", "lumo --samples 1"):
@@ -28,6 +28,6 @@ for mine in ("lumo", "lumo --samples 1"):
 PY
 for f in lumo lumo1 pfs pfs_interp; do
     corr=$("$bin/lumo" compare "$out/$f.hdr" "$reference" --json |
-        python3 -c 'import json,sys; print(json.load(sys.stdin)["log_luminance_correlation"])')
+        /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["log_luminance_correlation"])')
     echo "$f: log-luminance correlation with HDR Shop's lat-long: $corr"
 done

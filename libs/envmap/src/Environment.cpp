@@ -153,7 +153,39 @@ Texel Environment::texel(std::int64_t i) const {
 }
 
 glm::vec3 Environment::tap(glm::ivec2 p) const {
-    return image_.rgb(p.x, p.y);
+    // The image is RGB (toRgb), so a texel is three floats.
+    const float* v = image_.data() + 3 * (static_cast<std::size_t>(p.y) * image_.width() + p.x);
+    return {v[0], v[1], v[2]};
+}
+
+glm::vec2 Environment::lookupPixel(glm::vec3 d) const {
+    // MapGeometry::pixel in float and without normalising d (each formula is scale-invariant),
+    // for the lookups that dominate resampling; the conventions are MapGeometry's.
+    const float w = static_cast<float>(image_.width()), h = static_cast<float>(image_.height());
+    switch (geometry_.layout().projection) {
+        case Projection::LatLong: {
+            const bool exr = geometry_.layout().latLong == LatLongConvention::OpenExr;
+            float u = exr ? 0.5f - std::atan2(d.x, d.z) / (2 * kPi)
+                          : 0.5f + std::atan2(d.x, -d.z) / (2 * kPi);
+            u -= std::floor(u);
+            // atan2 rather than acos keeps v accurate near the poles.
+            const float v = std::atan2(std::sqrt(d.x * d.x + d.z * d.z), d.y) / kPi;
+            return {u * w, v * h};
+        }
+        case Projection::Angular:
+        case Projection::MirrorBall: {
+            const float r = std::sqrt(d.x * d.x + d.y * d.y);
+            const float theta = std::atan2(r, -d.z);
+            const float rho = geometry_.layout().projection == Projection::Angular
+                                  ? theta / kPi
+                                  : std::sin(0.5f * theta);
+            const float k = r > 0 ? rho / r : 0.0f;
+            return {0.5f * w * (1 + k * d.x), 0.5f * h * (1 - k * d.y)};
+        }
+        case Projection::Cube:
+            break;
+    }
+    return geometry_.pixel(d);
 }
 
 glm::vec3 Environment::bilinearLatLong(glm::vec2 p) const {
@@ -186,13 +218,28 @@ glm::vec3 Environment::bilinearDisc(glm::vec2 p) const {
     const float lx = p.x - 0.5f, ly = p.y - 0.5f;
     const int x0 = static_cast<int>(std::floor(lx)), y0 = static_cast<int>(std::floor(ly));
     const float fx = lx - x0, fy = ly - y0;
+    // Pixel (x, y) lies inside the disc when its centre does: (2x + 1 - w)^2 + (2y + 1 - h)^2
+    // <= w^2 in units of half a pixel (w = h), exact in integers.
+    auto inside = [&](int x, int y) {
+        const std::int64_t dx = 2 * x + 1 - w, dy = 2 * y + 1 - h;
+        return dx * dx + dy * dy <= std::int64_t{w} * w;
+    };
+    if (x0 >= 0 && y0 >= 0 && x0 + 1 < w && y0 + 1 < h && inside(x0, y0) && inside(x0 + 1, y0) &&
+        inside(x0, y0 + 1) && inside(x0 + 1, y0 + 1)) {
+        const float* r0 = image_.data() + 3 * (static_cast<std::size_t>(y0) * w + x0);
+        const float* r1 = r0 + 3 * static_cast<std::size_t>(w);
+        const float w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy,
+                    w11 = fx * fy;
+        return {w00 * r0[0] + w10 * r0[3] + w01 * r1[0] + w11 * r1[3],
+                w00 * r0[1] + w10 * r0[4] + w01 * r1[1] + w11 * r1[4],
+                w00 * r0[2] + w10 * r0[5] + w01 * r1[2] + w11 * r1[5]};
+    }
     glm::vec3 sum(0.0f);
     float total = 0;
     for (int j = 0; j < 2; ++j) {
         for (int i = 0; i < 2; ++i) {
             const int x = std::clamp(x0 + i, 0, w - 1), y = std::clamp(y0 + j, 0, h - 1);
-            const float sx = 2.0f * (x + 0.5f) / w - 1.0f, sy = 2.0f * (y + 0.5f) / h - 1.0f;
-            if (sx * sx + sy * sy > 1.0f) continue;  // outside the disc: no data
+            if (!inside(x, y)) continue;  // outside the disc: no data
             const float weight = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
             sum += weight * tap({x, y});
             total += weight;
@@ -234,7 +281,7 @@ glm::vec3 Environment::bilinearCube(glm::vec2 p, int face) const {
 }
 
 glm::vec3 Environment::radiance(glm::vec3 d) const {
-    const glm::vec2 p = geometry_.pixel(d);
+    const glm::vec2 p = lookupPixel(d);
     switch (geometry_.layout().projection) {
         case Projection::LatLong:
             return bilinearLatLong(p);
@@ -266,11 +313,16 @@ glm::vec3 Environment::radianceFiltered(glm::vec3 d, float solidAngle) const {
     glm::vec3 t1, t2;
     basisAround(n, t1, t2);
     glm::vec3 sum(0.0f);
+    // (cos phi, sin phi) of phi = k * golden angle, turned on by one golden angle per point.
+    const float stepCos = std::cos(kGoldenAngle), stepSin = std::sin(kGoldenAngle);
+    float cosPhi = 1.0f, sinPhi = 0.0f;
     for (int k = 0; k < count; ++k) {
         const float cosTheta = 1.0f - (k + 0.5f) / count * oneMinusCos;
         const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
-        const float phi = k * kGoldenAngle;
-        sum += radiance(cosTheta * n + sinTheta * (std::cos(phi) * t1 + std::sin(phi) * t2));
+        sum += radiance(cosTheta * n + sinTheta * (cosPhi * t1 + sinPhi * t2));
+        const float c = cosPhi * stepCos - sinPhi * stepSin;
+        sinPhi = sinPhi * stepCos + cosPhi * stepSin;
+        cosPhi = c;
     }
     return sum / static_cast<float>(count);
 }

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "ConvolutionSupport.h"
+#include "CubeMipChain.h"
 #include "lumo/core/Error.h"
 #include "lumo/envmap/Convolution.h"
 #include "lumo/envmap/Resample.h"
@@ -19,125 +20,93 @@ namespace {
 
 constexpr int kDefaultGgxSize = 64;
 
-// The source as a Faces cube at a power-of-two face edge and its 2 x 2 box-filtered mips down
-// to a 1-texel face: the prefiltered source that filtered importance sampling reads.
-class SourceMips {
-public:
-    explicit SourceMips(const Environment& source) {
-        const MapLayout faces{Projection::Cube, CubeLayout::Faces};
-        const int match = matchingSize(faces, source.texelCount());
-        baseSize_ = static_cast<int>(std::bit_floor(static_cast<unsigned>(std::max(match, 1))));
-        ResampleOptions options;
-        options.layout = faces;
-        options.size = baseSize_;
-        options.progress = false;
-        image::Image level = resample(source, options);
-        for (;;) {
-            const int s = level.width();
-            image::Image next;
-            if (s > 1) {
-                // Faces are stacked vertically with an even edge, so a 2 x 2 box of the stack
-                // never mixes two faces.
-                next = image::Image(s / 2, 3 * s, 3);
-                for (int y = 0; y < next.height(); ++y)
-                    for (int x = 0; x < next.width(); ++x)
-                        next.setRgb(x, y,
-                                    0.25f * (level.rgb(2 * x, 2 * y) + level.rgb(2 * x + 1, 2 * y) +
-                                             level.rgb(2 * x, 2 * y + 1) +
-                                             level.rgb(2 * x + 1, 2 * y + 1)));
-            }
-            levels_.emplace_back(std::move(level), faces);
-            if (s <= 1) break;
-            level = std::move(next);
-        }
-    }
+// The source as a Faces cube at a power-of-two face edge about its own texel count, with its
+// mips: the prefiltered source that filtered importance sampling reads.
+detail::CubeMipChain sourceMips(const Environment& source) {
+    const MapLayout faces{Projection::Cube, CubeLayout::Faces};
+    const int match = matchingSize(faces, source.texelCount());
+    ResampleOptions options;
+    options.layout = faces;
+    options.size = static_cast<int>(std::bit_floor(static_cast<unsigned>(std::max(match, 1))));
+    options.progress = false;
+    // 2 x 2 sub-samples: the base has about the source's texel count, so each sub-sample is
+    // about a source texel; 4 x 4 changed no level's error by more than 1e-4 (Grace, scored as
+    // bench/ggx_vs_cmgen.sh scores) at 3x the cost.
+    options.samples = 2;
+    return detail::CubeMipChain(resample(source, options));
+}
 
-    // Solid angle of a base-level texel, the average 4 pi / (6 s^2) (sr).
-    double baseTexelSolidAngle() const {
-        return 4.0 * std::numbers::pi / (6.0 * baseSize_ * baseSize_);
-    }
-    double maxLod() const { return static_cast<double>(levels_.size() - 1); }
-
-    // Trilinear: bilinear in the two levels around lod, linear between them.
-    glm::dvec3 radiance(const glm::vec3& d, double lod) const {
-        lod = std::clamp(lod, 0.0, maxLod());
-        const int lo = static_cast<int>(lod);
-        const double t = lod - lo;
-        const glm::dvec3 a(levels_[lo].radiance(d));
-        if (t <= 0.0 || lo + 1 >= static_cast<int>(levels_.size())) return a;
-        return a + t * (glm::dvec3(levels_[lo + 1].radiance(d)) - a);
-    }
-
-private:
-    int baseSize_ = 1;
-    std::vector<Environment> levels_;
-};
-
-// A sample of the GGX lobe about the local normal (0, 0, 1): the half vector, n . l and the mip
-// level it reads. With N = V the whole lobe depends on the normal only through this frame.
+// A sample of the GGX lobe about the local normal (0, 0, 1), the same for every texel (with
+// N = V the lobe depends on the normal only through this frame): the direction l, its weight
+// n . l / sum (n . l) and the mip level it reads, `level` + `blend` between level and level + 1.
 struct LobeSample {
-    glm::dvec3 halfVector;
-    double nDotL;
-    double lod;
+    glm::vec3 l;
+    float weight;
+    int level;
+    float blend;
 };
 
-std::vector<LobeSample> lobeSamples(double alpha, int samples, const SourceMips& mips) {
+std::vector<LobeSample> lobeSamples(double alpha, int samples, const detail::CubeMipChain& mips) {
     std::vector<LobeSample> lobe;
-    const glm::dvec3 n(0, 0, 1);
+    // Solid angle of a base-level texel, the average 4 pi / (6 s^2) (sr).
+    const double omegaP =
+        4.0 * std::numbers::pi / (6.0 * mips.baseSize() * static_cast<double>(mips.baseSize()));
+    const double maxLod = mips.levelCount() - 1;
+    double weightSum = 0.0;
     for (int k = 0; k < samples; ++k) {
         const glm::dvec3 h = detail::sampleGgxHalfVector(
             detail::hammersley(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(samples)),
-            alpha, n);
+            alpha, glm::dvec3(0, 0, 1));
         const double nDotH = h.z;
         const double nDotL = 2.0 * nDotH * nDotH - 1.0;  // l = 2 (v.h) h - v with v = n
         if (nDotL <= 0.0) continue;
         // pdf(l) = D (n.h) / (4 v.h) = D / 4 (sr^-1); Colbert & Krivanek 2007 eq. 12-13.
         const double pdf = detail::ggxD(nDotH, alpha) / 4.0;
         const double omegaS = 1.0 / (samples * pdf);
-        const double lod =
-            std::max(0.0, 0.5 * std::log2(omegaS / mips.baseTexelSolidAngle()) + 1.0);
-        lobe.push_back({h, nDotL, lod});
+        const double lod = std::clamp(0.5 * std::log2(omegaS / omegaP), 0.0, maxLod);
+        const int level = std::min(static_cast<int>(lod), mips.levelCount() - 1);
+        const glm::dvec3 l(2.0 * nDotH * h.x, 2.0 * nDotH * h.y, nDotL);
+        lobe.push_back({glm::vec3(l), static_cast<float>(nDotL), level,
+                        level + 1 < mips.levelCount() ? static_cast<float>(lod - level) : 0.0f});
+        weightSum += nDotL;
     }
+    // Karis 2013: weighting by n . l; h = n always passes, so weightSum > 0.
+    for (LobeSample& s : lobe) s.weight = static_cast<float>(s.weight / weightSum);
     return lobe;
+}
+
+constexpr int kDefaultGgxSamples = 256;
+constexpr int kDefaultChainSamples = 128;
+
+// Samples per texel at level i >= 1 of a chain (GgxOptions::samples).
+int chainSamples(int samples, int level) {
+    return (samples > 0 ? samples : kDefaultChainSamples) << std::min(level - 1, 20);
 }
 
 void checkGgx(double roughness, const GgxOptions& options) {
     if (!(roughness >= 0.0 && roughness <= 1.0))
         throw Error("ggx prefilter: roughness must be in [0, 1], got " + std::to_string(roughness));
-    if (options.samples < 1)
-        throw Error("ggx prefilter: samples must be >= 1, got " + std::to_string(options.samples));
+    if (options.samples < 0)
+        throw Error("ggx prefilter: samples must be >= 0, got " + std::to_string(options.samples));
 }
 
-// `mips` may be null for roughness 0.
-image::Image prefilter(const Environment& source, const SourceMips* mips, double roughness,
-                       const MapLayout& layout, int size, const GgxOptions& options) {
-    if (roughness == 0.0) {
-        // The lobe is a delta: the map is the source itself.
-        ResampleOptions resampleOptions;
-        resampleOptions.layout = layout;
-        resampleOptions.size = size;
-        resampleOptions.progress = options.progress;
-        return resample(source, resampleOptions);
-    }
-    const double alpha = roughness * roughness;
-    const std::vector<LobeSample> lobe = lobeSamples(alpha, options.samples, *mips);
-    return detail::mapTexels(
-        layout, size, "ggx prefilter", options.progress, [&](const glm::vec3& direction) {
-            const glm::dvec3 n(direction);
-            const glm::dvec3 up = std::abs(n.z) < 0.999 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
-            const glm::dvec3 tx = glm::normalize(glm::cross(up, n));
-            const glm::dvec3 ty = glm::cross(n, tx);
-            glm::dvec3 sum(0.0);
-            double weightSum = 0.0;
-            for (const LobeSample& s : lobe) {
-                const glm::dvec3 h = tx * s.halfVector.x + ty * s.halfVector.y + n * s.halfVector.z;
-                const glm::dvec3 l = 2.0 * glm::dot(n, h) * h - n;
-                sum += s.nDotL * mips->radiance(glm::vec3(l), s.lod);
-                weightSum += s.nDotL;
-            }
-            // Karis 2013: weighting by n . l; h = n always passes, so weightSum > 0.
-            return glm::vec3(sum / std::max(weightSum, 1e-30));
-        });
+// One map at roughness > 0 from the source mips.
+image::Image prefilterSampled(const detail::CubeMipChain& mips, double roughness, int samples,
+                              const MapLayout& layout, int size, bool progress) {
+    const std::vector<LobeSample> lobe = lobeSamples(roughness * roughness, samples, mips);
+    return detail::mapTexels(layout, size, "ggx prefilter", progress, [&](const glm::vec3& n) {
+        const glm::vec3 up = std::abs(n.z) < 0.999f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+        const glm::vec3 tx = glm::normalize(glm::cross(up, n));
+        const glm::vec3 ty = glm::cross(n, tx);
+        glm::vec3 sum(0.0f);
+        for (const LobeSample& s : lobe) {
+            const detail::CubePoint p = detail::cubePoint(tx * s.l.x + ty * s.l.y + n * s.l.z);
+            glm::vec3 c = mips.bilinear(s.level, p);
+            if (s.blend > 0.0f) c += s.blend * (mips.bilinear(s.level + 1, p) - c);
+            sum += s.weight * c;
+        }
+        return sum;
+    });
 }
 
 MapLayout ggxLayout(const GgxOptions& options) {
@@ -151,9 +120,17 @@ image::Image ggxPrefilter(const Environment& source, double roughness, const Ggx
     const MapLayout layout = ggxLayout(options);
     const int size = options.size > 0 ? options.size : kDefaultGgxSize;
     detail::checkOutputSize(layout, size);
-    std::optional<SourceMips> mips;
-    if (roughness > 0.0) mips.emplace(source);
-    return prefilter(source, mips ? &*mips : nullptr, roughness, layout, size, options);
+    if (roughness == 0.0) {
+        // The lobe is a delta: the map is the source itself.
+        ResampleOptions resampleOptions;
+        resampleOptions.layout = layout;
+        resampleOptions.size = size;
+        resampleOptions.progress = options.progress;
+        return resample(source, resampleOptions);
+    }
+    return prefilterSampled(sourceMips(source), roughness,
+                            options.samples > 0 ? options.samples : kDefaultGgxSamples, layout,
+                            size, options.progress);
 }
 
 std::vector<image::Image> ggxPrefilterChain(const Environment& source, const GgxOptions& options) {
@@ -176,11 +153,24 @@ std::vector<image::Image> ggxPrefilterChain(const Environment& source, const Ggx
         throw Error("ggx prefilter chain: a face of " + std::to_string(size) +
                     " pixels has at most " + std::to_string(maxLevels) + " mip levels, got " +
                     std::to_string(levels));
-    const SourceMips mips(source);
+    const detail::CubeMipChain mips = sourceMips(source);
     std::vector<image::Image> chain;
     for (int i = 0; i < levels; ++i) {
-        const double roughness = levels > 1 ? static_cast<double>(i) / (levels - 1) : 0.0;
-        chain.push_back(prefilter(source, &mips, roughness, layout, size >> i, options));
+        const int levelSize = size >> i;
+        if (i == 0) {
+            // Roughness 0: the source itself, read from the mips' base when the sizes agree.
+            if (levelSize == mips.baseSize()) {
+                chain.push_back(detail::mapTexels(
+                    layout, levelSize, "ggx prefilter", options.progress,
+                    [&](const glm::vec3& d) { return mips.bilinear(0, detail::cubePoint(d)); }));
+            } else {
+                chain.push_back(ggxPrefilter(source, 0.0, options));
+            }
+            continue;
+        }
+        const double roughness = static_cast<double>(i) / (levels - 1);
+        chain.push_back(prefilterSampled(mips, roughness, chainSamples(options.samples, i), layout,
+                                         levelSize, options.progress));
     }
     return chain;
 }

@@ -249,21 +249,76 @@ TEST(GgxPrefilter, ChainHalvesTheSizeAndBlursMore) {
         EXPECT_EQ(chain[i].width(), 3 * (16 >> i));
         EXPECT_EQ(chain[i].height(), 4 * (16 >> i));
     }
-    // The contrast (max - min of the green channel over shown texels) falls with roughness.
+    // The contrast (max - min of the green channel at 64 directions, looked up in each level)
+    // falls with roughness, down to 4-pixel faces. Below, the faces are too coarse to compare:
+    // a 2-pixel face's texels all sit 35 degrees off its axis and its lookups flatten the lobe
+    // more than a 1-pixel face does, whose one texel is the lobe at the axis itself.
     auto contrast = [](const image::Image& img) {
+        const Environment level(img.clone(), kCross);
         float lo = 1e9f, hi = -1e9f;
-        for (int y = 0; y < img.height(); ++y)
-            for (int x = 0; x < img.width(); ++x)
-                if (img.at(x, y, 1) > 0) {
-                    lo = std::min(lo, img.at(x, y, 1));
-                    hi = std::max(hi, img.at(x, y, 1));
-                }
+        for (int i = 0; i < 64; ++i) {
+            const float g = level.radiance(glm::vec3(fibonacciSphereDirection(i, 64))).g;
+            lo = std::min(lo, g);
+            hi = std::max(hi, g);
+        }
         return hi - lo;
     };
-    for (std::size_t i = 1; i < chain.size() - 1; ++i)
+    for (std::size_t i = 1; (16 >> (i + 1)) >= 4; ++i)
         EXPECT_LT(contrast(chain[i + 1]), contrast(chain[i])) << i;
     options.levels = 6;
     EXPECT_THROW(ggxPrefilterChain(env, options), Error);
+}
+
+// The brute-force GGX lobe integral at reflection direction r (N = V = r), Convolution.h:
+// sum_i L_i D(h_i) max(0, r . l_i) dOmega_i / sum_i D(h_i) max(0, r . l_i) dOmega_i over every
+// source texel, alpha = roughness^2 (the reference of bench/ggx_chain_error.cpp).
+double ggxLobeLuminance(const Environment& env, glm::dvec3 r, double roughness) {
+    const double a2 = std::pow(roughness, 4.0);
+    double sum = 0, weight = 0;
+    for (std::int64_t i = 0; i < env.texelCount(); ++i) {
+        const Texel t = env.texel(i);
+        const double nl = glm::dot(r, glm::dvec3(t.direction));
+        if (t.solidAngle <= 0 || nl <= 0) continue;
+        const double q = 0.5 * (1 + nl) * (a2 - 1) + 1;  // (r . h)^2 = (1 + r . l) / 2
+        const double w = a2 / (q * q) * nl * t.solidAngle;
+        sum += w * image::luminance(t.rgb);
+        weight += w;
+    }
+    return sum / weight;
+}
+
+// Each level of a chain against the brute-force integral of its own lobe, on a map with a small
+// sun 1000 times brighter than the sky (as the windows of Grace Cathedral): mean relative
+// luminance error over 128 directions below 4.5% at roughness 0.5 and 6% at roughness 1. With
+// 256 samples at every level, the +1 mip bias and unweighted mips (before 2026-12-15) these were
+// 0.091 and 0.221; now (256 and 512 samples, no bias, solid-angle-weighted seamless mips) 0.033
+// and 0.045 (measured 2026-12-15).
+TEST(GgxPrefilter, ChainLevelsMatchTheBruteForceLobeIntegral) {
+    const Environment env = latLong(128, [](glm::vec3 d) {
+        const float sun = glm::dot(d, glm::normalize(glm::vec3(0.4f, 0.7f, -0.6f))) > 0.995f;
+        return glm::vec3(0.5f + 0.3f * d.y, 0.4f + 0.2f * d.x, 0.3f) + glm::vec3(400.0f) * sun;
+    });
+    GgxOptions options;
+    options.size = 64;      // levels 64, 32, 16 at roughness 0, 0.5, 1
+    options.samples = 256;  // at level 1; 512 at level 2
+    options.progress = false;
+    const std::vector<image::Image> chain = ggxPrefilterChain(env, options);
+    ASSERT_EQ(chain.size(), 3u);
+    const double tolerance[3] = {0, 0.045, 0.06};
+    for (int level = 1; level < 3; ++level) {
+        const double roughness = 0.5 * level;
+        const Environment map(chain[level].clone(), kCross);
+        double mean = 0;
+        constexpr int kDirections = 128;
+        for (int i = 0; i < kDirections; ++i) {
+            const glm::dvec3 r = fibonacciSphereDirection(i, kDirections);
+            const double exact = ggxLobeLuminance(env, r, roughness);
+            mean += std::abs(image::luminance(map.radiance(glm::vec3(r))) - exact) / exact;
+        }
+        mean /= kDirections;
+        EXPECT_LT(mean, tolerance[level]) << "level " << level;
+        RecordProperty("meanRelativeErrorLevel" + std::to_string(level), std::to_string(mean));
+    }
 }
 
 TEST(Convolution, IdenticalWhateverTheThreadCount) {

@@ -66,10 +66,16 @@ image::Image phongConvolution(const Environment& source, double exponent,
 // h_k drawn from D_GGX(h) (n . h) by the Hammersley point k of `samples` (deterministic),
 // l_k = 2 (v . h_k) h_k - v. D_GGX(h) = a^2 / (pi ((n.h)^2 (a^2 - 1) + 1)^2) with a = roughness^2
 // (Karis's "alpha = roughness^2"). Each sample reads a mip level of the source cube (filtered
-// importance sampling, Colbert & Krivanek 2007 eq. 13 with bias 1):
-//   lod = max(0, 1/2 log2(Omega_s / Omega_p) + 1),  Omega_s = 1 / (samples * pdf(l)),
+// importance sampling, Colbert & Krivanek 2007 eq. 13, here without their bias of +1):
+//   lod = max(0, 1/2 log2(Omega_s / Omega_p)),  Omega_s = 1 / (samples * pdf(l)),
 //   pdf(l) = D(h) (n . h) / (4 (v . h)) = D(h) / 4 for N = V,  Omega_p = 4 pi / (6 s^2),
-// s the base face edge, trilinear between levels (each level a 2 x 2 box of the one above).
+// s the base face edge (the power of two at or below the source's texel count), trilinear
+// between levels; each level is the solid-angle-weighted 2 x 2 mean of the one above, every face
+// with a one-texel border from its neighbours (seamless bilinear). The bias of +1 (cmgen's, and
+// lumo's before 2026-12-15) reads texels of 4 Omega_s: with 512 or more samples per texel the
+// extra blur costs more than the aliasing it removes (on bench/ggx_vs_cmgen.sh's Grace map,
+// scored as there, 128-px faces at roughness 0.25, 256 samples: mean error 0.050 without it,
+// 0.123 with it).
 inline constexpr int kMinChainFaceSize = 16;
 
 struct GgxOptions {
@@ -78,8 +84,12 @@ struct GgxOptions {
     // Cube face edge (or ResampleOptions::size for other layouts) of the output, or of level 0
     // of a chain; > 0. 0 picks 64.
     int size = 0;
-    // Importance samples per texel, >= 1.
-    int samples = 256;
+    // Importance samples per texel, >= 0. One map: `samples` (0 picks 256). Chains: level 1
+    // takes `samples` (0 picks 128) and every further level twice as many as the one before, as
+    // cmgen does: its faces have a quarter of the texels and its wider lobe reads coarser mips,
+    // so each level costs half the one before (bench/ggx_vs_cmgen.sh on Grace: 256 samples at
+    // every level with the +1 mip bias gave a mean level error of 0.101, 0.109 at roughness 1).
+    int samples = 0;
     // Chains: number of levels, level i at size >> i with roughness i / (levels - 1). 0 picks
     // every level down to a kMinChainFaceSize-pixel face (or only level 0 when size is smaller);
     // at most log2(size) + 1 (down to 1 pixel).

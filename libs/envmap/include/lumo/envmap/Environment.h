@@ -83,6 +83,8 @@ public:
 
 private:
     glm::vec3 tap(glm::ivec2 pixel) const;
+    // Continuous pixel position of direction d (non-zero) for a lookup.
+    glm::vec2 lookupPixel(glm::vec3 d) const;
     glm::vec3 bilinearCube(glm::vec2 p, int face) const;
     glm::vec3 bilinearLatLong(glm::vec2 p) const;
     glm::vec3 bilinearDisc(glm::vec2 p) const;
