@@ -13,15 +13,6 @@ namespace lumo::trace {
 namespace {
 
 // Inverse CDF of the tent 1 - |x| on [-1, 1] for u in [0, 1).
-// The nearest rotation to a float orientation: Gram-Schmidt keeping the view axis (-Z) exact,
-// so ray angles are those of an exact rotation (a float mat3 is orthonormal to ~1e-7 only).
-glm::dmat3 orthonormalised(const glm::mat3& m) {
-    const glm::dvec3 z = glm::normalize(glm::dvec3(m[2]));
-    const glm::dvec3 x0(m[0]);
-    const glm::dvec3 x = glm::normalize(x0 - glm::dot(x0, z) * z);
-    return glm::dmat3(x, glm::cross(z, x), z);
-}
-
 double sampleTent(double u) {
     return u < 0.5 ? std::sqrt(2 * u) - 1 : 1 - std::sqrt(2 - 2 * u);
 }
@@ -30,7 +21,7 @@ double sampleTent(double u) {
 
 Camera::Camera(const scene::Camera& camera, int width, int height, CameraOptions options)
     : position_(camera.position),
-      worldFromCamera_(orthonormalised(camera.orientation)),
+      worldFromCamera_(scene::worldFromCameraRotation(camera)),
       width_(width),
       height_(height),
       options_(options),

@@ -1,34 +1,57 @@
 #include "lumo/trace/Renderer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <glm/geometric.hpp>
 
 #include "lumo/core/Error.h"
+#include "lumo/core/Progress.h"
+#include "lumo/trace/SurfaceShading.h"
 
 namespace lumo::trace {
 namespace {
 
-std::uint64_t mix64(std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+struct AovSample {
+    glm::dvec3 depth{0.0}, normal{0.0}, albedo{0.0};
+};
+
+AovSample aovSample(const EmbreeScene& scene, const Camera& camera, const CameraRay& ray) {
+    AovSample s;
+    const std::optional<TraceHit> hit = scene.intersect(ray.ray, ray.tMin, ray.tMax);
+    if (!hit) return s;
+    const scene::RenderScene& rs = scene.renderScene();
+    s.depth = glm::dvec3(hit->t * glm::length(ray.ray.direction));
+    const SurfaceFrame frame = surfaceFrame(ray.ray.direction, *hit);
+    s.normal = frame.normal;
+    const scene::Material material = hitMaterial(rs, *hit);
+    const glm::dvec3 reflected =
+        frame.direction - 2 * glm::dot(frame.direction, frame.normal) * frame.normal;
+    const SurfaceColour colour =
+        surfaceColour(rs, *hit, material, reflected, camera.cameraFromWorld());
+    s.albedo = material.lit ? diffuseAlbedo(material, colour) : colour.colour;
+    return s;
 }
 
-}  // namespace
-
-double counterRandom(std::uint64_t seed, std::uint64_t pixel, std::uint32_t sample,
-                     std::uint32_t dimension) {
-    std::uint64_t h = mix64(seed + 0x9E3779B97F4A7C15ull);
-    h = mix64(h ^ (pixel + 0x9E3779B97F4A7C15ull));
-    h = mix64(h ^ ((static_cast<std::uint64_t>(sample) << 32 | dimension) + 0x9E3779B97F4A7C15ull));
-    return static_cast<double>(h >> 11) * 0x1.0p-53;
+int samplesPerPixel(const RenderOptions& options) {
+    return options.samplesPerPixel > 0 ? options.samplesPerPixel
+                                       : options.samplesPerAxis * options.samplesPerAxis;
 }
 
-image::Image render(const EmbreeScene& scene, const RenderOptions& options) {
+// The n of the n x n strata grid.
+int strataPerAxis(const RenderOptions& options) {
+    if (options.samplesPerPixel <= 0) return options.samplesPerAxis;
+    const int n = static_cast<int>(std::lround(std::sqrt(double(options.samplesPerPixel))));
+    return n * n == options.samplesPerPixel ? n : 1;
+}
+
+void checkOptions(const EmbreeScene& scene, const RenderOptions& options) {
     if (options.width <= 0 || options.height <= 0) {
         throw Error("trace: image size must be positive, got " + std::to_string(options.width) +
                     " x " + std::to_string(options.height));
@@ -37,17 +60,63 @@ image::Image render(const EmbreeScene& scene, const RenderOptions& options) {
         throw Error("trace: samples per axis must be positive, got " +
                     std::to_string(options.samplesPerAxis));
     }
+    if (options.samplesPerPixel < 0) {
+        throw Error("trace: samples per pixel must be positive, got " +
+                    std::to_string(options.samplesPerPixel));
+    }
     if (options.tileSize <= 0) {
         throw Error("trace: tile size must be positive, got " + std::to_string(options.tileSize));
     }
+    if (options.path.maxBounces < 0) {
+        throw Error("trace: max bounces must be >= 0, got " +
+                    std::to_string(options.path.maxBounces));
+    }
+    checkVisibilityOptions(scene.renderScene(), options.visibility);
+}
+
+}  // namespace
+
+RenderResult renderImages(const EmbreeScene& scene, const RenderOptions& options) {
+    checkOptions(scene, options);
     const Camera camera(scene.renderScene().camera, options.width, options.height, options.camera);
-    const WhittedIntegrator integrator(scene, camera, options.whitted);
-    image::Image out(options.width, options.height, 3);
+    std::optional<WhittedIntegrator> whitted;
+    std::optional<PathIntegrator> path;
+    if (options.mode == RenderMode::Whitted) whitted.emplace(scene, camera, options.whitted);
+    if (options.mode == RenderMode::Path) path.emplace(scene, camera, options.path);
+
+    RenderResult result;
+    result.image = image::Image(options.width, options.height, 3);
+    auto aovImage = [&](bool wanted) {
+        return wanted ? image::Image(options.width, options.height, 3) : image::Image();
+    };
+    result.depth = aovImage(options.aovs.depth);
+    result.normal = aovImage(options.aovs.normal);
+    result.albedo = aovImage(options.aovs.albedo);
     const int tilesX = (options.width + options.tileSize - 1) / options.tileSize;
     const int tilesY = (options.height + options.tileSize - 1) / options.tileSize;
-    const int samples = options.samplesPerAxis * options.samplesPerAxis;
+    result.tilesTotal = tilesX * tilesY;
+    const int samples = samplesPerPixel(options);
+    const int strata = strataPerAxis(options);
+    std::atomic<int> tilesDone{0};
+    std::optional<Progress> progress;
+    if (options.progress) progress.emplace("trace", static_cast<std::uint64_t>(result.tilesTotal));
+
+    auto sampleRadiance = [&](const CameraRay& ray, const SampleRandom& random) -> glm::dvec3 {
+        switch (options.mode) {
+            case RenderMode::Whitted:
+                return glm::dvec3(whitted->radiance(ray));
+            case RenderMode::Path:
+                return path->radiance(ray, random);
+            case RenderMode::AmbientOcclusion:
+                return glm::dvec3(ambientOcclusion(scene, ray, options.visibility, random));
+            case RenderMode::Shadow:
+                return glm::dvec3(shadowVisibility(scene, ray, options.visibility));
+        }
+        return glm::dvec3(0.0);
+    };
 
     auto renderTile = [&](int tile) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
         const int x0 = (tile % tilesX) * options.tileSize, y0 = (tile / tilesX) * options.tileSize;
         const int x1 = std::min(x0 + options.tileSize, options.width);
         const int y1 = std::min(y0 + options.tileSize, options.height);
@@ -55,30 +124,48 @@ image::Image render(const EmbreeScene& scene, const RenderOptions& options) {
             for (int x = x0; x < x1; ++x) {
                 const auto pixel = static_cast<std::uint64_t>(y) * options.width + x;
                 glm::dvec3 sum(0.0);
+                AovSample aovSum;
                 for (int s = 0; s < samples; ++s) {
-                    const glm::dvec2 u =
-                        options.jitter ? glm::dvec2(counterRandom(options.seed, pixel,
-                                                                  static_cast<std::uint32_t>(s), 0),
-                                                    counterRandom(options.seed, pixel,
-                                                                  static_cast<std::uint32_t>(s), 1))
-                                       : glm::dvec2(0.5);
-                    const glm::dvec2 film =
-                        pixelSample(x, y, s, options.samplesPerAxis, u, options.filter);
-                    sum += glm::dvec3(integrator.radiance(camera.generateRay(film)));
+                    const SampleRandom random{options.seed, pixel, static_cast<std::uint32_t>(s)};
+                    const glm::dvec2 u = options.jitter ? random.pair(0) : glm::dvec2(0.5);
+                    const int stratum = strata > 1 ? s : 0;
+                    const glm::dvec2 film = pixelSample(x, y, stratum, strata, u, options.filter);
+                    const CameraRay ray = camera.generateRay(film);
+                    sum += sampleRadiance(ray, random);
+                    if (options.aovs.any()) {
+                        const AovSample a = aovSample(scene, camera, ray);
+                        aovSum.depth += a.depth;
+                        aovSum.normal += a.normal;
+                        aovSum.albedo += a.albedo;
+                    }
                 }
-                out.setRgb(x, y, glm::vec3(sum / static_cast<double>(samples)));
+                const double scale = 1.0 / samples;
+                result.image.setRgb(x, y, glm::vec3(sum * scale));
+                if (options.aovs.depth) result.depth.setRgb(x, y, glm::vec3(aovSum.depth * scale));
+                if (options.aovs.normal)
+                    result.normal.setRgb(x, y, glm::vec3(aovSum.normal * scale));
+                if (options.aovs.albedo)
+                    result.albedo.setRgb(x, y, glm::vec3(aovSum.albedo * scale));
             }
         }
+        tilesDone.fetch_add(1);
+        if (progress) progress->advance();
     };
     const int threads = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
     tbb::task_arena arena(threads);
     arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1),
+        tbb::parallel_for(tbb::blocked_range<int>(0, result.tilesTotal, 1),
                           [&](const tbb::blocked_range<int>& r) {
                               for (int t = r.begin(); t != r.end(); ++t) renderTile(t);
                           });
     });
-    return out;
+    if (progress) progress->finish();
+    result.tilesDone = tilesDone.load();
+    return result;
+}
+
+image::Image render(const EmbreeScene& scene, const RenderOptions& options) {
+    return renderImages(scene, options).image;
 }
 
 }  // namespace lumo::trace

@@ -9,6 +9,19 @@
 
 #include "lumo/trace/TextureSampling.h"
 
+// The per-light equation shared with the rasteriser's shaders, in double here. Using-declarations
+// (not a using-directive) so that unqualified calls find GLM's overloads, never ::exp and friends.
+namespace lumo::trace::glsl {
+using LumoReal = double;
+using LumoVec3 = glm::dvec3;
+using glm::dot;
+using glm::exp;
+using glm::length;
+using glm::max;
+using glm::pow;
+#include "lumo/scene/VrmlLightingModel.glsl"
+}  // namespace lumo::trace::glsl
+
 namespace lumo::trace {
 namespace {
 
@@ -31,13 +44,11 @@ glm::dvec3 bandColour(const std::vector<glm::vec3>& colours, const std::vector<f
 }  // namespace
 
 double spotFactor(double spotAngle, double beamWidth, double cutOffAngle) {
-    if (spotAngle >= cutOffAngle) return 0;
-    if (spotAngle <= beamWidth || beamWidth >= cutOffAngle) return 1;
-    return (spotAngle - cutOffAngle) / (beamWidth - cutOffAngle);
+    return glsl::lumoSpotFactor(spotAngle, beamWidth, cutOffAngle);
 }
 
 double attenuationFactor(glm::dvec3 a, double d) {
-    return 1 / std::max(a.x + a.y * d + a.z * d * d, 1.0);
+    return glsl::lumoAttenuationFactor(a, d);
 }
 
 std::optional<LightGeometry> lightGeometry(const scene::Light& light, glm::dvec3 point) {
@@ -63,26 +74,19 @@ std::optional<LightGeometry> lightGeometry(const scene::Light& light, glm::dvec3
 glm::dvec3 lightContribution(const scene::Light& light, const LightGeometry& g,
                              const SurfaceColours& surface, glm::dvec3 n, glm::dvec3 v,
                              bool shadowed) {
-    glm::dvec3 sum = light.ambientIntensity * surface.ambientIntensity * surface.diffuse;
-    const double nDotL = glm::dot(n, g.toLight);
-    if (!shadowed && nDotL > 0) {
-        sum += light.intensity * nDotL * surface.diffuse;
-        const glm::dvec3 h = g.toLight + v;
-        const double len = glm::length(h);
-        if (len > 0 &&
-            (surface.specular.x > 0 || surface.specular.y > 0 || surface.specular.z > 0)) {
-            const double nDotH = std::max(glm::dot(n, h / len), 0.0);
-            sum += light.intensity * std::pow(nDotH, surface.shininess * 128) * surface.specular;
-        }
-    }
-    return g.attenuation * g.spot * glm::dvec3(light.color) * sum;
+    const glm::dvec3 colour(light.color);
+    const double attenuationSpot = g.attenuation * g.spot;
+    const glm::dvec3 weight = glsl::lumoLightDiffuseWeight(
+        colour, light.intensity, light.ambientIntensity, attenuationSpot, surface.ambientIntensity,
+        n, g.toLight, shadowed);
+    const glm::dvec3 specular = glsl::lumoLightSpecular(
+        colour, light.intensity, attenuationSpot, surface.specular, surface.shininess, n, g.toLight,
+        v, shadowed, glsl::kLumoSpecularBlinn);
+    return surface.diffuse * weight + specular;
 }
 
 double fogFactor(const scene::Fog& fog, double d) {
-    const double range = fog.visibilityRange;
-    if (range <= 0) return 1;
-    if (d >= range) return 0;
-    return fog.type == scene::FogType::Linear ? (range - d) / range : std::exp(-d / (range - d));
+    return glsl::lumoFogFactor(fog.type == scene::FogType::Exponential, fog.visibilityRange, d);
 }
 
 glm::vec3 backgroundRadiance(const scene::Background& background, glm::dvec3 direction) {

@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "lumo/envmap/Environment.h"
-#include "lumo/trace/TextureSampling.h"
+#include "lumo/trace/SurfaceShading.h"
 #include "lumo/trace/VrmlLighting.h"
 
 namespace lumo::trace {
@@ -36,12 +36,8 @@ WhittedIntegrator::WhittedIntegrator(const EmbreeScene& scene, const Camera& cam
     : scene_(scene),
       renderScene_(scene.renderScene()),
       cameraFromWorld_(camera.cameraFromWorld()),
-      options_(options) {
-    for (std::size_t i = 0; i < renderScene_.lights.size(); ++i) {
-        if (renderScene_.lights[i].isHeadlight)
-            headlights_.push_back(static_cast<std::uint32_t>(i));
-    }
-}
+      options_(options),
+      headlights_(headlightIndices(renderScene_)) {}
 
 glm::vec3 WhittedIntegrator::radiance(const CameraRay& ray) const {
     return radiance(ray.ray, ray.tMin, ray.tMax, 0, 1.0);
@@ -55,58 +51,27 @@ glm::vec3 WhittedIntegrator::radiance(const Ray& ray, double tMin, double tMax, 
 }
 
 glm::dvec3 WhittedIntegrator::escaped(glm::dvec3 direction) const {
-    if (renderScene_.environment) return glm::dvec3(renderScene_.environment->radiance(direction));
-    return glm::dvec3(backgroundRadiance(renderScene_.background, direction));
+    return escapedRadiance(renderScene_, direction);
 }
 
 glm::dvec3 WhittedIntegrator::shade(const Ray& ray, const TraceHit& hit, int depth,
                                     double weight) const {
     const scene::Shape& shape = renderScene_.shapes[static_cast<std::size_t>(hit.shape)];
-    const std::size_t materialIndex =
-        hit.material >= 0 ? static_cast<std::size_t>(hit.material) : 0;
-    const scene::Material material = materialIndex < renderScene_.materials.size()
-                                         ? renderScene_.materials[materialIndex]
-                                         : scene::Material{};
-    const glm::dvec3 d = glm::normalize(ray.direction);
-    // Two-sided: both normals on the side the ray comes from.
-    const bool backFace = glm::dot(hit.geometricNormal, d) > 0;
-    const glm::dvec3 ng = backFace ? -hit.geometricNormal : hit.geometricNormal;
-    glm::dvec3 n = backFace ? -hit.shadingNormal : hit.shadingNormal;
-    if (glm::dot(n, ng) < 0) n = ng;  // an interpolated normal pointing away from the viewer
+    const scene::Material material = hitMaterial(renderScene_, hit);
+    const SurfaceFrame frame = surfaceFrame(ray.direction, hit);
+    const glm::dvec3 d = frame.direction, ng = frame.geometricNormal, n = frame.normal;
+    const bool backFace = frame.backFace;
     const glm::dvec3 v = -d;
     const glm::dvec3 reflected = reflect(d, n);
 
     // The surface's colours: texture or vertex colour replacing diffuseColor.
     SurfaceColours surface{glm::dvec3(material.diffuseColor), glm::dvec3(material.specularColor),
                            material.ambientIntensity, material.shininess};
-    bool coloured = false;
-    glm::dvec3 colour(1.0);
-    double alpha = 1;
-    if (hit.hasColor) colour = glm::dvec3(hit.color), coloured = true;
-    if (shape.texture >= 0) {
-        const scene::Texture& texture =
-            renderScene_.textures[static_cast<std::size_t>(shape.texture)];
-        TextureSample s;
-        if (texture.kind == scene::TextureKind::CubeMap) {
-            s = sampleCube(texture.faces, reflected);
-            s.rgb *= texture.exposure;
-            s.alpha = 1;
-        } else if (shape.texGen == scene::TexGenMode::SphereMap) {
-            const glm::dvec2 st = sphereMapTexCoord(cameraFromWorld_ * reflected);
-            s = sampleTexture(texture, st, glm::mat3(1.0f));
-        } else {
-            s = sampleTexture(texture, hit.texCoord, shape.textureTransform);
-        }
-        const bool intensityOnly = texture.kind == scene::TextureKind::Image2D && texture.image &&
-                                   texture.image->channels() == 1;
-        if (intensityOnly) {
-            colour = (coloured ? colour : surface.diffuse) * glm::dvec3(s.rgb);
-        } else {
-            colour = glm::dvec3(s.rgb);
-        }
-        coloured = true;
-        alpha = s.alpha;
-    }
+    const SurfaceColour textured =
+        surfaceColour(renderScene_, hit, material, reflected, cameraFromWorld_);
+    const bool coloured = textured.coloured;
+    const glm::dvec3 colour = textured.colour;
+    const double alpha = textured.alpha;
 
     const glm::dvec3 p = hit.position;
     const double offset = options_.rayOffset * std::max(1.0, glm::length(p));
@@ -128,11 +93,7 @@ glm::dvec3 WhittedIntegrator::shade(const Ray& ray, const TraceHit& hit, int dep
             }
             local += lightContribution(light, *g, surface, n, v, shadowed);
         };
-        for (std::uint32_t index : shape.lights) addLight(index);
-        for (std::uint32_t index : headlights_) {
-            if (std::find(shape.lights.begin(), shape.lights.end(), index) == shape.lights.end())
-                addLight(index);
-        }
+        forEachShapeLight(shape, headlights_, addLight);
         const double f0 = fogFactor(renderScene_.fog, hit.t * glm::length(ray.direction));
         local = glm::dvec3(renderScene_.fog.color) * (1 - f0) + f0 * local;
     }

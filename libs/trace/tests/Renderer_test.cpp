@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <set>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lumo/core/Error.h"
+#include "lumo/envmap/Environment.h"
 
 namespace lumo::trace {
 namespace {
@@ -90,6 +92,41 @@ TEST(TraceRenderer, IdenticalImagesForOneAndTwoThreadsAndAnyTileSize) {
     options.seed = 8;
     const image::Image reseeded = render(scene, options);
     EXPECT_NE(std::memcmp(one.data(), reseeded.data(), one.valueCount() * sizeof(float)), 0);
+}
+
+// Path, ambient-occlusion and shadow modes and the AOVs are as deterministic as Whitted mode.
+TEST(TraceRenderer, EveryModeAndAovIsIdenticalForOneAndTwoThreads) {
+    scene::RenderScene rs = busyScene();
+    image::Image sky(16, 8, 3);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x) sky.setRgb(x, y, glm::vec3(0.1f * x, 0.2f, 0.05f * y));
+    rs.environment = std::make_shared<const envmap::Environment>(std::move(sky));
+    const EmbreeScene scene(rs);
+    for (const RenderMode mode :
+         {RenderMode::Path, RenderMode::AmbientOcclusion, RenderMode::Shadow}) {
+        RenderOptions options;
+        options.width = 24;
+        options.height = 16;
+        options.samplesPerPixel = 3;
+        options.mode = mode;
+        options.aovs = {true, true, true};
+        options.tileSize = 8;
+        options.threads = 1;
+        const RenderResult one = renderImages(scene, options);
+        options.threads = 2;
+        options.tileSize = 5;
+        const RenderResult two = renderImages(scene, options);
+        for (const auto& [a, b] :
+             {std::pair{&one.image, &two.image}, std::pair{&one.depth, &two.depth},
+              std::pair{&one.normal, &two.normal}, std::pair{&one.albedo, &two.albedo}}) {
+            ASSERT_EQ(a->valueCount(), b->valueCount());
+            EXPECT_EQ(std::memcmp(a->data(), b->data(), a->valueCount() * sizeof(float)), 0)
+                << "mode " << static_cast<int>(mode);
+        }
+        std::set<float> values(one.image.values().begin(), one.image.values().end());
+        // Path: many values; ao and shadow: the fractions k / 3 of 3 binary samples.
+        EXPECT_GT(values.size(), mode == RenderMode::Path ? 20u : 2u);
+    }
 }
 
 TEST(TraceRenderer, EmptySceneIsTheBackgroundEverywhere) {

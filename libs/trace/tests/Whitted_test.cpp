@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "TraceTestScenes.h"
 #include "lumo/image/Image.h"
 #include "lumo/trace/Renderer.h"
 #include "lumo/trace/TextureSampling.h"
@@ -30,39 +31,9 @@ void expectRelative(glm::vec3 actual, glm::dvec3 expected, double tolerance) {
     }
 }
 
-// The plane y = 0, 2 * halfSize across, facing +Y, with material 1 and light list `lights`.
-scene::RenderScene planeScene(const scene::Material& material, float halfSize = 100) {
-    scene::RenderScene rs;
-    rs.materials.push_back(material);
-    scene::TriangleMesh m;
-    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    m.normals.assign(4, glm::vec3(0, 0, 1));
-    m.texCoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    rs.meshes.push_back(m);
-    scene::Shape plane;
-    plane.mesh = 0;
-    plane.material = 1;
-    // Object z -> world y: rotate -90 degrees about X, then scale.
-    plane.worldFromObject = glm::rotate(glm::scale(glm::mat4(1.0f), glm::vec3(halfSize)),
-                                        glm::radians(-90.0f), glm::vec3(1, 0, 0));
-    rs.shapes.push_back(plane);
-    return rs;
-}
-
-void addLight(scene::RenderScene& rs, const scene::Light& light) {
-    rs.lights.push_back(light);
-    for (scene::Shape& s : rs.shapes)
-        s.lights.push_back(static_cast<std::uint32_t>(rs.lights.size() - 1));
-}
-
-scene::Material lambertian(glm::vec3 diffuse, float ambient = 0) {
-    scene::Material m;
-    m.diffuseColor = diffuse;
-    m.ambientIntensity = ambient;
-    m.specularColor = glm::vec3(0.0f);
-    return m;
-}
+using test::addLight;
+using test::lambertian;
+using test::planeScene;
 
 // Radiance seen straight down onto the plane at (x, z).
 glm::vec3 downAt(const EmbreeScene& scene, double x, double z, WhittedOptions options = {}) {
@@ -103,14 +74,7 @@ TEST(WhittedFurnace, LambertianPlaneUnderDirectionalLightIsIntensityTimesCosine)
 scene::RenderScene shadowScene() {
     scene::RenderScene rs = planeScene(lambertian({0.5f, 0.6f, 0.7f}, 0.5f));
     // An occluder over x < 0: a box at y = 1.
-    scene::Solid box;
-    box.kind = scene::SolidKind::Box;
-    box.boxSize = {2, 0.2f, 2};
-    rs.solids.push_back(box);
-    scene::Shape occluder;
-    occluder.solid = 0;
-    occluder.worldFromObject = glm::translate(glm::mat4(1.0f), {-2, 1, 0});
-    rs.shapes.push_back(occluder);
+    test::addBox(rs, {-2, 1, 0}, {2, 0.2f, 2});
     scene::Light light;
     light.direction = {0, -1, 0};
     light.intensity = 0.8f;
