@@ -23,5 +23,6 @@ void addParseCommand(CLI::App& app);    // lumo parse (ParseCommand.cpp)
 void addConvertCommand(CLI::App& app);  // lumo convert (ConvertCommand.cpp)
 void addDemoCommand(CLI::App& app);     // lumo demo
 void addTraceCommand(CLI::App& app);    // lumo trace (TraceCommand.cpp)
+void addRenderCommand(CLI::App& app);   // lumo render (RenderCommand.cpp)
 
 }  // namespace lumo::app

@@ -37,13 +37,6 @@ struct ConvolveOptions {
     int sourceSize = 0;
 };
 
-void checkOutputFormat(const std::string& output) {
-    if (image::formatFromExtension(output) == image::ImageFormat::Unknown)
-        throw Error({output},
-                    "cannot tell the output format from the extension: "
-                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
-}
-
 // The layout --to names, if given (OpenEXR's lat-long convention for .exr).
 std::optional<MapLayout> requestedLayout(const ConvolveOptions& options,
                                          const std::string& output) {
@@ -69,7 +62,7 @@ void runConvolve(const ConvolveOptions& options) {
         throw CLI::ValidationError(
             "convolve", options.dfg ? "--dfg takes one file: OUT" : "expected two files: IN OUT");
     const std::string& output = options.files.back();
-    checkOutputFormat(output);
+    image::requireOutputFormat(output);
 
     if (options.dfg) {
         envmap::DfgOptions dfg;
@@ -145,7 +138,8 @@ void addHdrConvolveCommand(CLI::App& hdr) {
     cmd->add_option("--to", options->to, "Output projection (default: the input's; GGX: cross)")
         ->check(CLI::IsMember(names));
     cmd->add_option("--samples", options->samples,
-                    "Importance samples per texel (GGX: default 256; DFG: default 512); the "
+                    "Importance samples per texel (GGX: default 256; --ggx-chain: at level 1, "
+                    "default 128, doubling per level; DFG: default 512); the "
                     "diffuse and Phong convolutions are exact sums over every texel")
         ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--source-size", options->sourceSize,

@@ -118,11 +118,7 @@ void runConvert(const ConvertOptions& options) {
                            : options.compression == "none" ? image::ExrCompression::None
                                                            : image::ExrCompression::Zip;
     write.pngBits = options.pngBits;
-    const auto outputFormat = image::formatFromExtension(options.output);
-    if (outputFormat == image::ImageFormat::Unknown)
-        throw Error({options.output},
-                    "cannot tell the output format from the extension: "
-                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
+    const auto outputFormat = image::requireOutputFormat(options.output);
     std::optional<std::pair<int, int>> size;
     if (!options.resize.empty()) size = parseSize(options.resize);
 

@@ -42,11 +42,7 @@ glm::vec3 parseRotation(const std::string& text) {
 }
 
 void runProject(const ProjectOptions& options) {
-    const auto format = image::formatFromExtension(options.output);
-    if (format == image::ImageFormat::Unknown)
-        throw Error({options.output},
-                    "cannot tell the output format from the extension: "
-                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
+    image::requireOutputFormat(options.output);
     envmap::ResampleOptions resample;
     resample.layout = outputLayout(options.to, options.output);
     resample.size = options.size;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "SkyInput.h"
 #include "lumo/core/Error.h"
 #include "lumo/core/JsonWriter.h"
 #include "lumo/scene/NodeCounter.h"
@@ -40,8 +41,10 @@ SceneSummary buildScene(const std::string& file) {
         loaded.graph.diagnostics.begin() +
             static_cast<std::ptrdiff_t>(loaded.parse.diagnostics.size()),
         loaded.graph.diagnostics.end());
-    const scene::RenderScene built =
-        scene::buildRenderScene(loaded.graph, scene::SceneBuildOptions{}, diagnostics);
+    // urn:lumo:sky: urls are lumo's default sky, as lumo render and lumo trace make them.
+    scene::SceneBuildOptions build;
+    build.resolveImageUrl = skyUrlResolver(envmap::SkyParameters{});
+    const scene::RenderScene built = scene::buildRenderScene(loaded.graph, build, diagnostics);
     SceneSummary summary;
     summary.stats = built.statistics();
     for (const scene::Diagnostic& diagnostic : diagnostics) {

@@ -2,8 +2,12 @@
 // (libs/trace: Embree, exact quadrics and CSG, Whitted with VRML97 lighting). Diagnostics of
 // loading and building go to stderr; parse errors stop before rendering (exit 1). HDR outputs
 // (.exr .hdr .pfm .tif) are linear radiance, 8-bit ones are tone mapped (--exposure, --tonemap).
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -12,6 +16,8 @@
 
 #include "Commands.h"
 #include "EnvironmentInput.h"
+#include "SceneInput.h"
+#include "SkyInput.h"
 #include "ToneMapOptions.h"
 #include "lumo/core/Error.h"
 #include "lumo/image/ImageFormat.h"
@@ -37,45 +43,74 @@ struct TraceCliOptions {
     bool tessellate = false;
     std::optional<double> orthographic;
     int threads = 0;
-    std::string env;
-    double time = 0.0;  // world time of the animation, seconds
+    SceneCliOptions sceneOptions;  // --env, --sky, --sky-*, --time
+    std::string mode = "whitted";
+    std::optional<int> spp;  // samples per pixel, overriding --samples
+    int maxBounces = 5;
+    double aoRadius = 1.0;
+    int light = -1;
+    std::vector<std::string> aovs;
     ToneMapCliOptions toneMap;
 };
 
-std::pair<int, int> parseTraceSize(const std::string& text) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    std::istringstream s(text);
-    if (!(s >> w >> x >> h) || (x != 'x' && x != 'X') || (s >> extra) || w <= 0 || h <= 0 ||
-        static_cast<std::int64_t>(w) * h > image::kMaxPixels)
-        throw Error("--size: expected WIDTHxHEIGHT with positive sizes, such as 640x480, got \"" +
-                    text + "\"");
-    return {w, h};
+// Set by SIGINT while a render runs. A signal handler can reach nothing else: this is the one
+// file-level variable of the command (lock-free, so the handler may store to it).
+std::atomic<bool> gInterrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onInterrupt(int) {
+    gInterrupted.store(true);
+    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
 }
 
-void runTrace(const TraceCliOptions& options) {
-    const auto outputFormat = image::formatFromExtension(options.output);
-    if (outputFormat == image::ImageFormat::Unknown)
-        throw Error({options.output},
-                    "cannot tell the output format from the extension: "
-                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
-    const auto [width, height] = parseTraceSize(options.size);
-
-    const scene::LoadedSceneGraph loaded = scene::loadSceneGraph(options.scene);
-    for (const scene::Diagnostic& d : loaded.graph.diagnostics)
-        std::fprintf(stderr, "%s\n", d.str().c_str());
-    if (!loaded.parse.ok())
-        throw Error(options.scene + ": " + std::to_string(loaded.parse.errors) +
-                    " parse error(s), nothing rendered");
-    std::vector<scene::Diagnostic> diagnostics;
-    scene::SceneBuildOptions build;
-    build.time = options.time;
-    scene::RenderScene built = scene::buildRenderScene(loaded.graph, build, diagnostics);
-    for (const scene::Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", d.str().c_str());
-    if (!options.env.empty()) {
-        built.environment =
-            std::make_shared<const envmap::Environment>(loadEnvironment({options.env, ""}));
+// SIGINT sets gInterrupted for the lifetime of the guard, then the previous handler returns.
+// A process started with SIGINT ignored (nohup, a background job) keeps ignoring it.
+class InterruptGuard {
+public:
+    InterruptGuard() : previous_(std::signal(SIGINT, onInterrupt)) {
+        if (previous_ == SIG_IGN) std::signal(SIGINT, SIG_IGN);
     }
+    ~InterruptGuard() { std::signal(SIGINT, previous_); }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+private:
+    void (*previous_)(int);
+};
+
+// The file an AOV goes to: OUT with ".NAME" before the extension (out.exr -> out.depth.exr).
+std::filesystem::path aovPath(const std::string& output, const std::string& name) {
+    const std::filesystem::path out(output);
+    return out.parent_path() / (out.stem().string() + "." + name + out.extension().string());
+}
+
+trace::RenderMode parseMode(const std::string& mode) {
+    if (mode == "path") return trace::RenderMode::Path;
+    if (mode == "ao") return trace::RenderMode::AmbientOcclusion;
+    if (mode == "shadow") return trace::RenderMode::Shadow;
+    return trace::RenderMode::Whitted;
+}
+
+// Exit status of a render stopped by Ctrl-C (128 + SIGINT, as shells report it).
+constexpr int kInterruptedExitCode = 130;
+
+// Returns the process's exit status: 0, or kInterruptedExitCode when Ctrl-C stopped the render
+// (what was done is written).
+int runTrace(const TraceCliOptions& options) {
+    const auto outputFormat = image::requireOutputFormat(options.output);
+    const auto [width, height] = parseImageSize(options.size);
+    trace::AovSelection aovs;
+    for (const std::string& aov : options.aovs)
+        (aov == "depth" ? aovs.depth : aov == "normal" ? aovs.normal : aovs.albedo) = true;
+    if (aovs.any() && outputFormat != image::ImageFormat::OpenExr &&
+        outputFormat != image::ImageFormat::Pfm)
+        throw Error({options.output},
+                    "--aov needs a linear output that keeps negative values: "
+                    "expected .exr or .pfm");
+    const InterruptGuard interruptGuard;
+
+    const scene::RenderScene built =
+        SceneFile(options.scene, options.sceneOptions).build(options.sceneOptions.time);
 
     const trace::EmbreeScene scene(built, trace::EmbreeScene::Options{options.tessellate});
     trace::RenderOptions render;
@@ -87,11 +122,21 @@ void runTrace(const TraceCliOptions& options) {
     render.threads = options.threads;
     render.whitted.maxDepth = options.depth;
     render.whitted.shadows = !options.noShadows;
+    render.mode = parseMode(options.mode);
+    if (options.spp) render.samplesPerPixel = *options.spp;
+    render.path.maxBounces = options.maxBounces;
+    render.path.shadows = !options.noShadows;
+    render.visibility.aoRadius = options.aoRadius;
+    render.visibility.light = options.light;
+    render.aovs = aovs;
+    render.cancel = &gInterrupted;
+    render.progress = true;
     if (options.orthographic) {
         render.camera.projection = trace::Projection::Orthographic;
         render.camera.orthographicSize = *options.orthographic;
     }
-    image::Image img = trace::render(scene, render);
+    trace::RenderResult result = trace::renderImages(scene, render);
+    image::Image& img = result.image;
 
     image::WriteOptions write;
     write.toneMap = options.toneMap.settings();
@@ -99,6 +144,15 @@ void runTrace(const TraceCliOptions& options) {
     if (image::isHdrFormat(outputFormat) && options.toneMap.exposureEv != 0.0f)
         image::scaleColour(img, std::exp2(options.toneMap.exposureEv));
     image::writeImage(options.output, img, write);
+    const std::pair<const char*, const image::Image*> aovImages[] = {
+        {"depth", &result.depth}, {"normal", &result.normal}, {"albedo", &result.albedo}};
+    for (const auto& [name, aovImage] : aovImages)
+        if (!aovImage->empty()) image::writeImage(aovPath(options.output, name), *aovImage, {});
+    if (result.complete()) return 0;
+    std::fprintf(stderr,
+                 "lumo trace: interrupted: %d of %d tiles rendered, the rest black, in %s\n",
+                 result.tilesDone, result.tilesTotal, options.output.c_str());
+    return kInterruptedExitCode;
 }
 
 }  // namespace
@@ -106,14 +160,10 @@ void runTrace(const TraceCliOptions& options) {
 void addTraceCommand(CLI::App& app) {
     auto options = std::make_shared<TraceCliOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "trace", "Ray trace a VRML97 / X3D classic scene (Whitted, VRML97 lighting) to an image");
-    cmd->add_option("scene", options->scene, "Scene file (.wrl, .wrl.gz, .x3dv)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    cmd->add_option("-o,--output", options->output,
-                    "Output image (.exr .hdr .pfm .tif: linear; .png .jpg: tone mapped)")
-        ->required();
-    cmd->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+        "trace",
+        "Ray trace a VRML97 / X3D classic scene (Whitted with VRML97 lighting, path-traced "
+        "reference, ambient occlusion, shadow visibility) to an image");
+    addSceneFileArguments(*cmd, options->scene, options->output, options->size);
     cmd->add_option("--samples", options->samples, "Samples per pixel along each axis (n x n)")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
@@ -133,15 +183,42 @@ void addTraceCommand(CLI::App& app) {
                     "Orthographic camera spanning this many world units across the smaller side");
     cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--env", options->env,
-                    "HDR environment seen by escaping rays instead of the Background")
-        ->check(CLI::ExistingFile);
-    cmd->add_option("--time", options->time,
-                    "World time in seconds at which TimeSensors, interpolators and ROUTEs are "
-                    "evaluated")
-        ->check(CLI::Range(-1e12, 1e12));
+    addSceneOptions(*cmd, options->sceneOptions, "seen by escaping rays instead of the Background");
+    cmd->add_option("--mode", options->mode,
+                    "whitted: VRML97 lighting; path: unbiased path tracing with environment "
+                    "importance sampling and MIS; ao: ambient occlusion within --radius; shadow: "
+                    "binary light visibility (--light)")
+        ->check(CLI::IsMember({"whitted", "path", "ao", "shadow"}))
+        ->capture_default_str();
+    cmd->add_option("--spp", options->spp,
+                    "Samples per pixel (overrides --samples; stratified when a square number)")
+        ->check(CLI::Range(1, 1 << 20));
+    cmd->add_option("--max-bounces", options->maxBounces,
+                    "Path mode: indirect bounces (0: direct light only)")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    cmd->add_option("--radius", options->aoRadius,
+                    "AO mode: occluders count within this distance (world units)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--light", options->light,
+                    "Shadow mode: the light index (scene order, headlight last); -1: all lights "
+                    "reaching the surface")
+        ->check(CLI::Range(-1, 1 << 20))
+        ->capture_default_str();
+    cmd->add_option("--aov", options->aovs,
+                    "Also write these of the first hit, to OUT.NAME.EXT (.exr / .pfm): depth, "
+                    "normal, albedo")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"depth", "normal", "albedo"}));
     addToneMapOptions(*cmd, options->toneMap);
-    cmd->callback([options] { runTrace(*options); });
+    cmd->callback([options] {
+        const int status = runTrace(*options);
+        if (status != 0) {
+            std::fflush(nullptr);
+            std::exit(status);
+        }
+    });
 }
 
 }  // namespace lumo::app

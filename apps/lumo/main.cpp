@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     lumo::app::addConvertCommand(app);
     lumo::app::addDemoCommand(app);
     lumo::app::addTraceCommand(app);
+    lumo::app::addRenderCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

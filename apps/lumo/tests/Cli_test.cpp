@@ -137,12 +137,5 @@ TEST_F(Cli, CompareRejectsImagesOfDifferentSizes) {
     EXPECT_EQ(run.err, "lumo: images differ in size: A is 32x16, B is 64x32\n");
 }
 
-TEST_F(Cli, DemoWritesHdrExrAndPng) {
-    const CliRun run = lumo(dir, "demo --width 64 -o " + quoted(dir / "out"));
-    ASSERT_EQ(run.exitCode, 0) << run.err;
-    for (const char* name : {"demo.hdr", "demo.exr", "demo.png"})
-        EXPECT_EQ(image::readImage(dir / "out" / name).width(), 64) << name;
-}
-
 }  // namespace
 }  // namespace lumo

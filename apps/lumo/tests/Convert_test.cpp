@@ -97,11 +97,11 @@ TEST_F(Convert, HdrNodesGetTheLibraryBesideTheOutput) {
         HasSubstr("[ \"lumo-extensions.wrl#HDRImageTexture\", \"urn:lumo:HDRImageTexture\" ]"));
     EXPECT_THAT(slurp(dir / "lumo-extensions.wrl"), HasSubstr("PROTO HDRImageTexture [\n"));
     // lumo still renders it with its own nodes: parse --stats expands and builds it, and the only
-    // warning is its own HDRImageTexture looking for p.hdr (not written here), not the library's
-    // ImageTexture fallback nor an EXTERNPROTO.
+    // warning is its own HDRImageTexture (line 19, after the EXTERNPROTOs) looking for p.hdr (not
+    // written here), not the library's ImageTexture fallback nor an EXTERNPROTO.
     const CliRun stats = lumo(dir, "parse --stats " + quoted(dir / "out.wrl"));
     EXPECT_EQ(stats.exitCode, 0) << stats.err;
-    EXPECT_THAT(stats.err, HasSubstr("out.wrl:14:13: warning: HDRImageTexture: no url could be "
+    EXPECT_THAT(stats.err, HasSubstr("out.wrl:19:13: warning: HDRImageTexture: no url could be "
                                      "loaded (\"p.hdr\": file not found)\n"));
     EXPECT_EQ(std::count(stats.err.begin(), stats.err.end(), '\n'), 1) << stats.err;
     EXPECT_THAT(stats.out, HasSubstr("shapes      1\n"));

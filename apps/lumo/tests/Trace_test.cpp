@@ -1,11 +1,20 @@
 // `lumo trace` end to end: a VRML scene to a linear EXR, the sphere lit where the light falls and
 // the background colour where rays escape; errors exit 1 with exact messages and no output.
+#include <chrono>
+#include <csignal>
 #include <fstream>
+#include <regex>
 #include <string>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "CliScenes.h"
 #include "LumoProcess.h"
 #include "TestSupport.h"
 #include "lumo/image/ImageIO.h"
@@ -22,17 +31,7 @@ protected:
     void SetUp() override {
         // A white sphere in front of the default Viewpoint, lit head-on by a DirectionalLight
         // along -Z (the headlight off), on a uniform background.
-        std::ofstream(dir / "sphere.wrl") << "#VRML V2.0 utf8\n"
-                                             "NavigationInfo { headlight FALSE }\n"
-                                             "Background { skyColor 0.25 0.5 1 }\n"
-                                             "DirectionalLight { direction 0 0 -1 }\n"
-                                             "Shape {\n"
-                                             "  appearance Appearance {\n"
-                                             "    material Material { diffuseColor 1 1 1\n"
-                                             "                        ambientIntensity 0 }\n"
-                                             "  }\n"
-                                             "  geometry Sphere { radius 2 }\n"
-                                             "}\n";
+        std::ofstream(dir / "sphere.wrl") << test::kLitSphereScene;
     }
     test::ScratchDir dir;
 };
@@ -57,19 +56,7 @@ TEST_F(TraceCli, RendersTheSphereLitHeadOnOverTheBackground) {
 // --time evaluates the animation: the sphere rides a PositionInterpolator across the view,
 // off to the left at t = 0 (the centre pixel shows the sky) and on the axis at t = 5 s.
 TEST_F(TraceCli, TimeEvaluatesTheAnimation) {
-    std::ofstream(dir / "moving.wrl")
-        << "#VRML V2.0 utf8\n"
-           "NavigationInfo { headlight FALSE }\n"
-           "Background { skyColor 0.25 0.5 1 }\n"
-           "DirectionalLight { direction 0 0 -1 }\n"
-           "DEF Clock TimeSensor { cycleInterval 10 loop TRUE }\n"
-           "DEF Path PositionInterpolator { key [0 1] keyValue [-100 0 0, 100 0 0] }\n"
-           "DEF Mover Transform { children Shape {\n"
-           "  appearance Appearance { material Material { diffuseColor 1 1 1 ambientIntensity 0 } "
-           "}\n"
-           "  geometry Sphere { radius 2 } } }\n"
-           "ROUTE Clock.fraction_changed TO Path.set_fraction\n"
-           "ROUTE Path.value_changed TO Mover.set_translation\n";
+    std::ofstream(dir / "moving.wrl") << test::kMovingSphereScene;
     for (const auto& [time, expected] :
          {std::pair{"0", glm::vec3(0.25f, 0.5f, 1.0f)}, std::pair{"5", glm::vec3(1.0f)}}) {
         const CliRun run =
@@ -81,14 +68,92 @@ TEST_F(TraceCli, TimeEvaluatesTheAnimation) {
     }
 }
 
-TEST_F(TraceCli, BadSizeIsAnErrorWithNoOutput) {
+// lumo trace and lumo render read --size alike (SceneInput.h), before any rendering.
+TEST_F(TraceCli, BadSizeIsAnErrorWithNoOutputInTraceAndRender) {
+    for (const char* command : {"trace ", "render "}) {
+        const CliRun run = lumo(dir, command + quoted(dir / "sphere.wrl") + " -o " +
+                                         quoted(dir / "out.exr") + " --size 0x10");
+        EXPECT_EQ(run.exitCode, 1) << command;
+        EXPECT_EQ(run.err,
+                  "lumo: --size: expected WIDTHxHEIGHT with positive sizes, such as 640x480, got "
+                  "\"0x10\"\n")
+            << command;
+        EXPECT_THAT(dir.files(), testing::ElementsAre("sphere.wrl")) << command;
+    }
+}
+
+// Path mode writes the image and one file per AOV, named OUT.NAME.EXT.
+TEST_F(TraceCli, PathModeWritesTheImageAndEachAovBesideIt) {
+    const CliRun run =
+        lumo(dir, "trace " + quoted(dir / "sphere.wrl") + " -o " + quoted(dir / "out.exr") +
+                      " --size 33x25 --filter box --mode path --spp 4 --aov depth,normal,albedo");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_THAT(dir.files(), testing::ElementsAre("out.albedo.exr", "out.depth.exr", "out.exr",
+                                                  "out.normal.exr", "sphere.wrl"));
+    // The centre pixel sees the sphere (radius 2, camera at z = 10) head on: depth 8, normal +Z,
+    // albedo 1; the corner sees the sky: zeros. The pixel spans 0.031 rad, 0.25 units at the
+    // sphere: off-axis samples lie up to 0.004 deeper with normals up to 0.002 off +Z.
+    const image::Image depth = image::readImage(dir / "out.depth.exr");
+    EXPECT_NEAR(depth.rgb(16, 12).r, 8.0f, 0.005f);
+    EXPECT_EQ(depth.rgb(0, 0), glm::vec3(0.0f));
+    EXPECT_NEAR(image::readImage(dir / "out.normal.exr").rgb(16, 12).z, 1.0f, 3e-3f);
+    EXPECT_NEAR(image::readImage(dir / "out.albedo.exr").rgb(16, 12).g, 1.0f, 1e-6f);
+}
+
+TEST_F(TraceCli, AovNeedsALinearOutput) {
     const CliRun run = lumo(dir, "trace " + quoted(dir / "sphere.wrl") + " -o " +
-                                     quoted(dir / "out.exr") + " --size 0x10");
+                                     quoted(dir / "out.png") + " --size 9x7 --aov depth");
     EXPECT_EQ(run.exitCode, 1);
-    EXPECT_EQ(run.err,
-              "lumo: --size: expected WIDTHxHEIGHT with positive sizes, such as 640x480, got "
-              "\"0x10\"\n");
+    EXPECT_EQ(run.err, "lumo: " + (dir / "out.png").string() +
+                           ": --aov needs a linear output that keeps negative values: expected "
+                           ".exr or .pfm\n");
     EXPECT_THAT(dir.files(), testing::ElementsAre("sphere.wrl"));
+}
+
+// A real SIGINT to a running `lumo trace`: it exits 130 and writes the tiles it finished (every
+// pixel of a finished tile is non-zero here, since the sky is blue) with the rest black, and says
+// how many. The render (256 tiles, one thread) takes several seconds; the signal comes after 1 s.
+TEST_F(TraceCli, CtrlCWritesTheFinishedTilesAndExits130) {
+    const std::string out = (dir / "out.pfm").string();
+    const std::string errPath = dir.path().string() + ".sigint.stderr";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const int fd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(fd, 2);
+        const std::string scene = (dir / "sphere.wrl").string();
+        ::execl(LUMO_BINARY, LUMO_BINARY, "trace", scene.c_str(), "-o", out.c_str(), "--size",
+                "256x256", "--mode", "path", "--spp", "64", "--threads", "1",
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const std::string err = test::slurp(errPath);
+    std::filesystem::remove(errPath);
+    ASSERT_TRUE(WIFEXITED(status)) << err;
+    EXPECT_EQ(WEXITSTATUS(status), 130) << err;
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(err, match, std::regex("interrupted: ([0-9]+) of 256 tiles")))
+        << err;
+    const int done = std::stoi(match[1]);
+    EXPECT_LT(done, 256);
+    const image::Image img = image::readImage(out);
+    ASSERT_EQ(img.width(), 256);
+    int rendered = 0;
+    for (int ty = 0; ty < 16; ++ty) {
+        for (int tx = 0; tx < 16; ++tx) {
+            int nonZero = 0;
+            for (int y = ty * 16; y < ty * 16 + 16; ++y)
+                for (int x = tx * 16; x < tx * 16 + 16; ++x) nonZero += img.rgb(x, y).b > 0;
+            EXPECT_TRUE(nonZero == 0 || nonZero == 256) << tx << "," << ty << ": " << nonZero;
+            rendered += nonZero == 256;
+        }
+    }
+    EXPECT_EQ(rendered, done);
+    std::printf("SIGINT after 1 s: %d of 256 tiles written\n", done);
 }
 
 }  // namespace

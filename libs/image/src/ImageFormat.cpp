@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "lumo/core/Error.h"
+
 namespace lumo::image {
 
 std::string formatName(ImageFormat format) {
@@ -68,6 +70,15 @@ ImageFormat formatFromExtension(const std::filesystem::path& path) {
     if (ext == ".ppm" || ext == ".pgm" || ext == ".pnm" || ext == ".pbm") return ImageFormat::Pnm;
     if (ext == ".tga") return ImageFormat::Tga;
     return ImageFormat::Unknown;
+}
+
+ImageFormat requireOutputFormat(const std::filesystem::path& path) {
+    const ImageFormat format = formatFromExtension(path);
+    if (format == ImageFormat::Unknown)
+        throw Error({path.string()},
+                    "cannot tell the output format from the extension: "
+                    "expected .hdr, .pfm, .exr, .tif, .png or .jpg");
+    return format;
 }
 
 bool isHdrFormat(ImageFormat format) {

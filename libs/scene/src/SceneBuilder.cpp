@@ -424,15 +424,43 @@ private:
 
     // --- textures -----------------------------------------------------------------------------
 
-    // The first url that loads, relative to the folder of the node's file; a warning naming
-    // every url and why, and nullptr, when none does.
-    // `resolved` receives the path of the file that loaded.
+    // The image options_.resolveImageUrl makes for `url` (cached per url), or nullptr when the
+    // resolver does not own it. Its errors are appended to `reasons`.
+    std::shared_ptr<const image::Image> resolveUrl(const std::string& url, std::string& reasons,
+                                                   bool& owned) {
+        owned = false;
+        if (!options_.resolveImageUrl) return nullptr;
+        if (const auto it = resolvedImages_.find(url); it != resolvedImages_.end()) {
+            owned = true;
+            return it->second;
+        }
+        try {
+            auto image = options_.resolveImageUrl(url);
+            if (image) resolvedImages_[url] = image;
+            owned = image != nullptr;
+            return image;
+        } catch (const Error& e) {
+            owned = true;
+            reasons += (reasons.empty() ? "" : "; ") + ("\"" + url + "\": " + e.what());
+            return nullptr;
+        }
+    }
+
+    // The first url that loads, from options_.resolveImageUrl or else a file relative to the
+    // folder of the node's file; a warning naming every url and why, and nullptr, when none
+    // does. `resolved` receives the url or the path of the file that loaded.
     std::shared_ptr<const image::Image> loadImage(const Node& node, const std::string& what,
                                                   const std::vector<std::string>& urls,
                                                   std::string* resolved = nullptr) {
         if (!options_.loadTextures) return nullptr;
         std::string reasons;
         for (const std::string& url : urls) {
+            bool owned = false;
+            if (auto image = resolveUrl(url, reasons, owned)) {
+                if (resolved) *resolved = url;
+                return image;
+            }
+            if (owned) continue;
             if (url.starts_with("urn:") || url.find("://") != std::string::npos) {
                 reasons += (reasons.empty() ? "" : "; ") + ("\"" + url + "\": not a local file");
                 continue;
@@ -803,6 +831,8 @@ private:
     std::vector<bool> litShapes_;
     std::map<std::pair<const SceneGraph*, std::uint32_t>, int> meshes_, materials_, textures_;
     std::map<std::string, std::shared_ptr<const image::Image>> images_;
+    // options_.resolveImageUrl's images by url.
+    std::map<std::string, std::shared_ptr<const image::Image>> resolvedImages_;
     std::map<std::string, std::unique_ptr<SceneGraph>> inlines_;
     // Canonical paths of the main file and the Inlines being traversed.
     std::vector<std::string> inlineKeys_;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "TestSupport.h"
@@ -358,6 +360,79 @@ TEST(SceneBuilder, BackgroundAndFog) {
     EXPECT_EQ(scene.background.groundColor.size(), 1u);
     EXPECT_EQ(scene.fog.type, FogType::Exponential);
     EXPECT_EQ(scene.fog.visibilityRange, 20.0f);
+}
+
+// One-pixel RGB image whose red channel is `red`.
+std::shared_ptr<const image::Image> redPixel(float red) {
+    auto img = std::make_shared<image::Image>(1, 1, 3);
+    img->at(0, 0, 0) = red;
+    return img;
+}
+
+TEST(SceneBuilder, UrlResolverWinsOverFilesForTexturesAndBackground) {
+    test::ScratchDir dir;
+    image::Image file(1, 1, 3);
+    file.at(0, 0, 0) = 2.0f;  // exact in RGBE
+    image::writeImage(dir / "tex.hdr", file);
+    writeFile(dir / "scene.wrl",
+              "#VRML V2.0 utf8\n"
+              "Background { frontUrl \"urn:test:sky\" }\n"
+              "Shape { appearance Appearance { texture HDRImageTexture { url \"tex.hdr\" } }\n"
+              "  geometry Box { } }\n"
+              "Shape { appearance Appearance { texture ImageTexture {\n"
+              "  url [ \"urn:test:none\" \"tex.hdr\" ] } } geometry Box { } }\n"
+              "Shape { appearance Appearance { texture HDRICubeMapTexture {\n"
+              "  urlright \"urn:test:sky\" urlleft \"urn:test:sky\" urltop \"urn:test:sky\"\n"
+              "  urlbottom \"urn:test:sky\" urlfront \"urn:test:sky\" urlback \"urn:test:sky\"\n"
+              "} } geometry Sphere { } }\n");
+    std::map<std::string, int> calls;
+    SceneBuildOptions options;
+    options.resolveImageUrl = [&calls](const std::string& url) {
+        ++calls[url];
+        if (url == "tex.hdr") return redPixel(5.0f);  // a name a file also has: the resolver wins
+        if (url == "urn:test:sky") return redPixel(7.0f);
+        return std::shared_ptr<const image::Image>();  // not mine: read as a file
+    };
+    const Built built = buildFile(dir / "scene.wrl", options);
+    ASSERT_EQ(built.messages(), "");
+    const RenderScene& rs = built.scene;
+    ASSERT_EQ(rs.textures.size(), 3u);
+    EXPECT_EQ(rs.textures[0].image->at(0, 0, 0), 5.0f);
+    EXPECT_EQ(rs.textures[0].name, "tex.hdr");
+    // The url list goes on to the next url when the resolver does not own the first; the
+    // resolver owns "tex.hdr" here too, so the file is never read.
+    EXPECT_EQ(rs.textures[1].image->at(0, 0, 0), 5.0f);
+    // Background.frontUrl is -Z, face 5; HDRICubeMapTexture.urltop is +Y, face 2.
+    ASSERT_NE(rs.background.faces[5], nullptr);
+    EXPECT_EQ(rs.background.faces[5]->at(0, 0, 0), 7.0f);
+    ASSERT_NE(rs.textures[2].faces[2], nullptr);
+    // One image per url per build: the Background's and the cube's are the same object.
+    EXPECT_EQ(rs.textures[2].faces[2], rs.background.faces[5]);
+    EXPECT_EQ(calls["urn:test:sky"], 1);
+    EXPECT_EQ(calls["tex.hdr"], 1);
+    EXPECT_EQ(calls["urn:test:none"], 1);
+
+    // Without the resolver the file loads.
+    const Built plain = buildFile(dir / "scene.wrl");
+    EXPECT_EQ(plain.scene.textures[0].image->at(0, 0, 0), 2.0f);
+}
+
+TEST(SceneBuilder, UrlResolverErrorsAreWarningsNamingTheUrl) {
+    SceneBuildOptions options;
+    options.resolveImageUrl = [](const std::string& url) -> std::shared_ptr<const image::Image> {
+        if (url.starts_with("urn:test:"))
+            throw Error("no test image called \"" + url.substr(9) + "\"");
+        return nullptr;
+    };
+    const Built built = buildText(
+        "Shape { appearance Appearance { texture HDRImageTexture {\n"
+        "  url [ \"urn:test:nope\" \"urn:other:x\" ] } } geometry Box { } }\n",
+        "t.wrl", options);
+    EXPECT_EQ(built.messages(),
+              "t.wrl:2:41: warning: HDRImageTexture: no url could be loaded (\"urn:test:nope\": "
+              "no test image called \"nope\"; \"urn:other:x\": not a local file)\n");
+    ASSERT_EQ(built.scene.shapes.size(), 1u);
+    EXPECT_EQ(built.scene.shapes[0].texture, -1);
 }
 
 TEST(SceneBuilder, TriangleBudgetIsAClearError) {

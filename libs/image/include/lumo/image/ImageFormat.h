@@ -21,6 +21,10 @@ ImageFormat formatFromContent(std::span<const std::uint8_t> head);
 // .bmp, .ppm .pgm .pnm, .tga (case-insensitive).
 ImageFormat formatFromExtension(const std::filesystem::path& path);
 
+// The format an output file's extension names, for the writers (.hdr .pfm .exr .tif .png .jpg
+// and the other 8-bit ones); lumo::Error naming the file when it names none.
+ImageFormat requireOutputFormat(const std::filesystem::path& path);
+
 // True for formats that store linear HDR values (written without tone mapping).
 bool isHdrFormat(ImageFormat format);
 

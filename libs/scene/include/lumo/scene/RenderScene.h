@@ -170,6 +170,11 @@ struct Camera {
     float nearDistance = 0.125f;
 };
 
+// The nearest rotation to camera.orientation (a float mat3 is orthonormal to ~1e-7 only), by
+// Gram-Schmidt keeping the view axis (-Z) exact, in double: both renderers aim their camera
+// with it, so they agree on every ray and pixel centre.
+glm::dmat3 worldFromCameraRotation(const Camera& camera);
+
 // Background (6.5): sky and ground colour bands, and optionally six panorama images.
 struct Background {
     std::vector<glm::vec3> skyColor{glm::vec3{0.0f}};

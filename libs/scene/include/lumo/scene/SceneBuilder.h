@@ -20,10 +20,12 @@
 //    and 6.3 say), texture (ImageTexture, PixelTexture, HDRImageTexture with exposure,
 //    HDRICubeMapTexture with its faces in OpenGL order; MovieTexture is a warning), loaded once
 //    per node and each image file once; a missing file is a warning naming the file and the
-//    node's location. TextureTransform into Shape.textureTransform (6.53), Appearance.texgen's
-//    TexGen mode into Shape.texGen. Geometry through Tessellation.h (options.quality), plus a
-//    Solid for Box, Sphere, Cylinder and Cone; a geometry node used by several shapes has one
-//    mesh. Text is a warning ("Text is not rendered yet"), never a silent drop.
+//    node's location. options.resolveImageUrl, when set, is asked first for every url (a url
+//    it resolves never reaches the file system). TextureTransform into Shape.textureTransform
+//    (6.53), Appearance.texgen's TexGen mode into Shape.texGen. Geometry through Tessellation.h
+//    (options.quality), plus a Solid for Box, Sphere, Cylinder and Cone; a geometry node used by
+//    several shapes has one mesh. Text is a warning ("Text is not rendered yet"), never a silent
+//    drop.
 //  - Lights (4.6.7): DirectionalLight lights its siblings and their descendants only; PointLight
 //    and SpotLight light every shape; `on FALSE` lights are left out. Positions and directions
 //    in world space; a light's radius is scaled by the cube root of the transform's determinant.
@@ -34,14 +36,25 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "lumo/image/Image.h"
 #include "lumo/scene/RenderScene.h"
 #include "lumo/scene/SceneGraph.h"
 #include "lumo/scene/Tessellation.h"
 #include "lumo/scene/VrmlParser.h"
 
 namespace lumo::scene {
+
+// Makes the image a texture or Background url names, before any file is looked for: lumo's
+// procedural sky (`urn:lumo:sky:...`, apps/lumo/SkyInput.h) or any image made in memory.
+// Returns nullptr for a url it does not own (the builder then reads it as a file, as before);
+// throws lumo::Error for a url it owns but cannot make, and the message joins the node's
+// "no url could be loaded" warning. Called at most once per url that it resolves, per build.
+using ImageUrlResolver = std::function<std::shared_ptr<const image::Image>(const std::string& url)>;
 
 struct SceneBuildOptions {
     // World time in seconds (EventModel.h: the world starts at 0) the scene is built at.
@@ -57,6 +70,9 @@ struct SceneBuildOptions {
     std::size_t maxTextures = 4096;
     // Read image files (off: textures are still recorded, without images, and no warning).
     bool loadTextures = true;
+    // Consulted first for every url of ImageTexture, HDRImageTexture, HDRICubeMapTexture and
+    // Background (empty: files only).
+    ImageUrlResolver resolveImageUrl;
 };
 
 // Builds the scene. Diagnostics of the build (warnings, and errors that skip a part: an Inline

@@ -1,0 +1,72 @@
+// Renderer: one frame of a GpuScene into an HDR offscreen target (linear radiance, RGBA16F or
+// RGBA32F, with a Depth32F buffer): the background pass, the opaque shapes, then the transparent
+// ones sorted back to front (by the view depth of their bounds' centre; each drawn back faces
+// first, then front faces, since the ray tracer sees both surfaces of a transparent solid),
+// blended over what is behind them as the ray tracer's refraction with indexOfRefraction 1 adds
+// it. Line and point sets are drawn unlit. Shapes with solid TRUE are back-face culled (VRML
+// 6.42 allows it), others lit on both sides as the ray tracer lights them.
+//
+// Shading modes (the lecture's definitions):
+//  - Flat: one normal per face (the geometric normal, from the screen-space derivatives of the
+//    world position), lighting per pixel with it.
+//  - Gouraud: the VRML equation per vertex with the vertex normal, interpolated; a texture
+//    replaces the diffuse colour per pixel (the equation is linear in it).
+//  - Phong (default): the normal interpolated, the equation per pixel: the mode measured against
+//    the ray tracer (docs/RASTER.md).
+// Specular: Blinn (VRML's half vector, N . H; the default and the ray tracer's) or Phong (the
+// mirror vector, R . V), both with exponent 128 shininess (VrmlLightingModel.glsl).
+// Not drawn: Material.reflectivity (mirror rays) and shadows.
+#pragma once
+
+#include <optional>
+
+#include "lumo/gl/Context.h"
+#include "lumo/gl/Framebuffer.h"
+#include "lumo/gl/Program.h"
+#include "lumo/gl/Texture.h"
+#include "lumo/image/Image.h"
+#include "lumo/raster/BackgroundPass.h"
+#include "lumo/raster/GpuScene.h"
+#include "lumo/raster/ViewSetup.h"
+
+namespace lumo::raster {
+
+enum class ShadingMode { Flat = 0, Gouraud = 1, Phong = 2 };
+enum class SpecularModel { Blinn = 0, Phong = 1 };
+
+struct FrameSettings {
+    ShadingMode shading = ShadingMode::Phong;
+    SpecularModel specular = SpecularModel::Blinn;
+    // RGBA16F for display; RGBA32F where results are compared.
+    gl::TextureFormat hdrFormat = gl::TextureFormat::RGBA16F;
+};
+
+class Renderer {
+public:
+    // Compiles the programs (throws lumo::Error at the GLSL file:line if one fails).
+    explicit Renderer(const gl::ShaderLibrary& library);
+
+    // Draws a frame and returns its HDR target (view.width x view.height), valid until the next
+    // render.
+    const gl::Texture& render(gl::StateCache& cache, const GpuScene& scene, const ViewSetup& view,
+                              const FrameSettings& settings = {});
+
+    // The last frame's radiance, RGB, top row first.
+    image::Image readHdr() const;
+    // The last frame's depth buffer (window depth in [0, 1], 1 where nothing was drawn).
+    const gl::Texture& depth() const { return *depth_; }
+
+private:
+    void ensureTarget(int width, int height, gl::TextureFormat format);
+    void drawShape(gl::StateCache& cache, const GpuScene& scene, std::size_t shapeIndex,
+                   const gl::PipelineState& state);
+
+    gl::Program sceneProgram_;
+    gl::Program linesProgram_;
+    BackgroundPass background_;
+    std::optional<gl::Texture> colour_;
+    std::optional<gl::Texture> depth_;
+    gl::Framebuffer target_;
+};
+
+}  // namespace lumo::raster

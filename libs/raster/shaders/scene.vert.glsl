@@ -1,0 +1,43 @@
+#version 450 core
+// Meshes in world space; with Gouraud shading, the VRML lighting at each vertex (diffuse colour
+// factored out, so that a texture can replace it per pixel).
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aTexCoord;
+layout(location = 3) in vec3 aColour;
+
+uniform mat4 uWorldFromObject;
+uniform mat3 uNormalFromObject;  // inverse transpose of worldFromObject's upper 3x3
+uniform mat4 uClipFromWorld;
+uniform vec3 uCameraPosition;
+uniform int uShading;
+uniform float uAmbientIntensity;
+uniform vec3 uSpecular;
+uniform float uShininess;
+
+out vec3 vWorldPosition;
+out vec3 vNormal;
+out vec2 vTexCoord;
+out vec3 vColour;
+out vec3 vDiffuseWeight;
+out vec3 vSpecular;
+
+void main() {
+    const vec4 world = uWorldFromObject * vec4(aPosition, 1.0);
+    vWorldPosition = world.xyz;
+    vNormal = uNormalFromObject * aNormal;
+    vTexCoord = aTexCoord;
+    vColour = aColour;
+    vDiffuseWeight = vec3(0.0);
+    vSpecular = vec3(0.0);
+    if (uShading == kShadingGouraud) {
+        const vec3 v = normalize(uCameraPosition - world.xyz);
+        vec3 n = normalize(vNormal);
+        if (dot(n, v) < 0.0) n = -n;  // two-sided: the side the viewer sees
+        sumLights(world.xyz, n, v, uAmbientIntensity, uSpecular, uShininess, vDiffuseWeight,
+                  vSpecular);
+    }
+    gl_Position = uClipFromWorld * world;
+}

@@ -1,0 +1,174 @@
+#include "lumo/raster/Renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include <glm/matrix.hpp>
+
+#include "lumo/gl/DebugLog.h"
+#include "lumo/gl/Draw.h"
+#include "lumo/raster/Readback.h"
+
+namespace lumo::raster {
+namespace {
+
+const scene::Material& shapeMaterial(const scene::RenderScene& scene, const scene::Shape& shape) {
+    static const scene::Material kDefault{};
+    return shape.material >= 0 && std::size_t(shape.material) < scene.materials.size()
+               ? scene.materials[std::size_t(shape.material)]
+               : kDefault;
+}
+
+const GpuTexture* shapeTexture(const GpuScene& gpu, const scene::Shape& shape) {
+    if (shape.texture < 0 || std::size_t(shape.texture) >= gpu.textures().size()) return nullptr;
+    const auto& texture = gpu.textures()[std::size_t(shape.texture)];
+    return texture ? &*texture : nullptr;
+}
+
+bool isTransparent(const GpuScene& gpu, const scene::Shape& shape) {
+    const GpuTexture* texture = shapeTexture(gpu, shape);
+    return shapeMaterial(gpu.scene(), shape).transparency > 0.0f || (texture && texture->hasAlpha);
+}
+
+}  // namespace
+
+Renderer::Renderer(const gl::ShaderLibrary& library)
+    : sceneProgram_(gl::Program::build(library, "scene",
+                                       {{gl::ShaderStage::Vertex, "scene.vert.glsl"},
+                                        {gl::ShaderStage::Fragment, "scene.frag.glsl"}})),
+      linesProgram_(gl::Program::build(library, "lines",
+                                       {{gl::ShaderStage::Vertex, "lines.vert.glsl"},
+                                        {gl::ShaderStage::Fragment, "lines.frag.glsl"}})),
+      background_(library) {}
+
+void Renderer::ensureTarget(int width, int height, gl::TextureFormat format) {
+    if (colour_ && colour_->desc().width == width && colour_->desc().height == height &&
+        colour_->desc().format == format)
+        return;
+    colour_.emplace("hdr colour",
+                    gl::TextureDesc{.format = format, .width = width, .height = height});
+    depth_.emplace(
+        "depth",
+        gl::TextureDesc{.format = gl::TextureFormat::Depth32F, .width = width, .height = height});
+    target_ = gl::Framebuffer("hdr target");
+    target_.attachColour(0, *colour_);
+    target_.attachDepth(*depth_);
+    target_.check();
+}
+
+const gl::Texture& Renderer::render(gl::StateCache& cache, const GpuScene& gpu,
+                                    const ViewSetup& view, const FrameSettings& settings) {
+    const gl::ScopedDebugGroup group("raster frame");
+    ensureTarget(view.width, view.height, settings.hdrFormat);
+    gl::clear(cache, target_, gl::ClearValues{});
+    background_.draw(cache, target_, gpu, view);
+
+    const scene::RenderScene& scene = gpu.scene();
+    sceneProgram_.setUniform("uClipFromWorld", view.clipFromWorld);
+    sceneProgram_.setUniform("uCameraPosition", view.position);
+    sceneProgram_.setUniform("uCameraFromWorld", glm::transpose(view.worldFromCamera));
+    sceneProgram_.setUniform("uShading", static_cast<int>(settings.shading));
+    sceneProgram_.setUniform("uSpecularModel", static_cast<int>(settings.specular));
+    sceneProgram_.setUniform("uFogColour", scene.fog.color);
+    sceneProgram_.setUniform("uFogExponential",
+                             scene.fog.type == scene::FogType::Exponential ? 1 : 0);
+    sceneProgram_.setUniform("uFogRange", scene.fog.visibilityRange);
+    linesProgram_.setUniform("uClipFromWorld", view.clipFromWorld);
+
+    std::vector<std::pair<float, std::size_t>> transparent;  // view depth, shape
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const scene::Shape& shape = scene.shapes[i];
+        if (shape.mesh < 0 && shape.lines < 0) continue;
+        if (shape.mesh >= 0 && isTransparent(gpu, shape)) {
+            const auto& mesh = gpu.meshes()[std::size_t(shape.mesh)];
+            if (!mesh) continue;
+            const glm::vec3 centre = 0.5f * (mesh->objectBounds.lower + mesh->objectBounds.upper);
+            const glm::vec4 viewCentre =
+                view.viewFromWorld * (shape.worldFromObject * glm::vec4(centre, 1.0f));
+            transparent.emplace_back(viewCentre.z, i);  // more negative: farther
+            continue;
+        }
+        gl::PipelineState state;
+        const bool solid = shape.mesh >= 0 && scene.meshes[std::size_t(shape.mesh)].solid;
+        state.cull = solid ? gl::CullMode::Back : gl::CullMode::None;
+        drawShape(cache, gpu, i, state);
+    }
+    std::stable_sort(transparent.begin(), transparent.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    gl::PipelineState blended;
+    blended.depthWrite = false;
+    blended.blend = {.enabled = true,
+                     .srcColour = gl::BlendFactor::One,
+                     .dstColour = gl::BlendFactor::OneMinusSrcAlpha,
+                     .srcAlpha = gl::BlendFactor::One,
+                     .dstAlpha = gl::BlendFactor::OneMinusSrcAlpha};
+    for (const auto& [depth, index] : transparent) {
+        blended.cull = gl::CullMode::Front;  // back faces first
+        drawShape(cache, gpu, index, blended);
+        blended.cull = gl::CullMode::Back;
+        drawShape(cache, gpu, index, blended);
+    }
+    return *colour_;
+}
+
+void Renderer::drawShape(gl::StateCache& cache, const GpuScene& gpu, std::size_t shapeIndex,
+                         const gl::PipelineState& state) {
+    const scene::RenderScene& scene = gpu.scene();
+    const scene::Shape& shape = scene.shapes[shapeIndex];
+    const scene::Material& material = shapeMaterial(scene, shape);
+    if (shape.lines >= 0) {
+        const auto& lines = gpu.lineSets()[std::size_t(shape.lines)];
+        if (!lines) return;
+        linesProgram_.setUniform("uWorldFromObject", shape.worldFromObject);
+        linesProgram_.setUniform("uHasColours", lines->hasColours ? 1 : 0);
+        linesProgram_.setUniform("uEmissive", material.emissiveColor);
+        gl::PipelineState lineState = state;
+        lineState.cull = gl::CullMode::None;
+        const bool points = lines->indexCount == 0;
+        gl::draw(cache, target_, lineState, linesProgram_, lines->vertexArray,
+                 {.primitive = points ? gl::Primitive::Points : gl::Primitive::Lines,
+                  .count = points ? lines->vertexCount : lines->indexCount});
+        return;
+    }
+    const auto& mesh = gpu.meshes()[std::size_t(shape.mesh)];
+    if (!mesh) return;
+    const gl::Program& p = sceneProgram_;
+    p.setUniform("uWorldFromObject", shape.worldFromObject);
+    p.setUniform("uNormalFromObject",
+                 glm::mat3(glm::transpose(glm::inverse(glm::mat3(shape.worldFromObject)))));
+    p.setUniform("uLit", material.lit ? 1 : 0);
+    p.setUniform("uDiffuse", material.diffuseColor);
+    p.setUniform("uAmbientIntensity", material.ambientIntensity);
+    p.setUniform("uSpecular", material.specularColor);
+    p.setUniform("uEmissive", material.emissiveColor);
+    p.setUniform("uShininess", material.shininess);
+    p.setUniform("uTransparency", material.transparency);
+    p.setUniform("uHasColours", mesh->hasColours ? 1 : 0);
+    p.setUniform("uLightOffset", gpu.lightOffset(shapeIndex));
+    p.setUniform("uLightCount", gpu.lightCount(shapeIndex));
+
+    const GpuTexture* texture = shapeTexture(gpu, shape);
+    std::vector<gl::TextureBinding> textures;
+    p.setUniform("uTextureUse", texture ? static_cast<int>(texture->use) : 0);
+    if (texture) {
+        const scene::Texture& source = scene.textures[std::size_t(shape.texture)];
+        p.setUniform("uTextureIsCube", texture->cube ? 1 : 0);
+        p.setUniform("uTexGen", shape.texGen == scene::TexGenMode::SphereMap ? 1 : 0);
+        p.setUniform("uTextureTransform", shape.textureTransform);
+        p.setUniform("uTextureExposure", source.exposure);
+        textures.push_back(
+            {static_cast<GLuint>(texture->cube ? 1 : 0), &texture->texture, &texture->sampler});
+    }
+    const std::array<gl::BufferBinding, 2> buffers{
+        {{GL_SHADER_STORAGE_BUFFER, 0, &gpu.lights()},
+         {GL_SHADER_STORAGE_BUFFER, 1, &gpu.lightIndices()}}};
+    gl::draw(cache, target_, state, p, mesh->vertexArray, {.count = mesh->indexCount},
+             {.textures = textures, .buffers = buffers});
+}
+
+image::Image Renderer::readHdr() const {
+    return readImage(*colour_, 3);
+}
+
+}  // namespace lumo::raster

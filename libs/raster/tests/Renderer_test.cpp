@@ -1,0 +1,242 @@
+// The rasteriser against the ray tracer (Whitted, shadows off, one ray through each pixel
+// centre, tessellated geometry so that both see the same triangles): relative MSE <= 1% in
+// Phong mode outside a one-pixel band at silhouettes, on scenes written here for one feature
+// each. And frames leave no state behind: A, B, A renders A bit for bit the same.
+#include "lumo/raster/Renderer.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "RasterTestSupport.h"
+#include "TestSupport.h"
+#include "lumo/image/ImageIO.h"
+#include "lumo/raster/GpuScene.h"
+
+namespace lumo::raster {
+namespace {
+
+using RendererTest = test::RasterTest;
+
+constexpr int kWidth = 96;
+constexpr int kHeight = 72;
+
+// Every light type, attenuation, radius, beamWidth / cutOffAngle, Blinn specular, ambient.
+const char* const kLightsScene = R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+Viewpoint { position 0 0.5 6 }
+DirectionalLight { direction -0.3 -1 -0.5 intensity 0.6 ambientIntensity 0.3 color 1 0.9 0.8 }
+PointLight { location 2 1.5 2 color 0.6 0.7 1 attenuation 1 0.1 0.05 radius 20 }
+SpotLight { location -1.5 3 1.5 direction 0.4 -1 -0.4 beamWidth 0.3 cutOffAngle 0.6
+            intensity 0.9 color 1 0.6 0.4 }
+Shape { appearance Appearance { material Material { diffuseColor 0.8 0.3 0.2
+        specularColor 0.6 0.6 0.6 shininess 0.3 } } geometry Sphere { radius 1 } }
+Transform { translation 0 -1.2 0 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.4 0.7 0.4 ambientIntensity 0.5 } }
+  geometry Box { size 6 0.2 4 } } }
+)";
+
+// The headlight, per-vertex colours, and a solid FALSE surface seen from behind.
+const char* const kHeadlightColoursScene = R"(#VRML V2.0 utf8
+Viewpoint { position 0.5 0.3 4 orientation 0 1 0 0.2 }
+Shape { appearance Appearance { material Material { specularColor 0.3 0.3 0.3 } }
+  geometry IndexedFaceSet { solid FALSE ccw FALSE
+    coord Coordinate { point [ -1.5 -1 0, 1.5 -1 -0.5, 1.2 1.2 0.3, -1.4 1 -0.2 ] }
+    color Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 0 ] }
+    coordIndex [ 0 1 2 3 -1 ] } }
+Transform { translation 1.5 0 -1 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.2 0.4 0.9 emissiveColor 0.1 0 0 } }
+  geometry Cone { bottomRadius 0.6 height 1.5 } } }
+)";
+
+// Sky and ground bands behind a lit cylinder in exponential fog.
+const char* const kBackgroundFogScene = R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+Viewpoint { position 0 0 7 }
+Background { skyColor [ 0.1 0.2 0.8, 0.5 0.6 0.9, 0.9 0.9 1 ] skyAngle [ 1.0 1.5 ]
+             groundColor [ 0.2 0.1 0, 0.4 0.3 0.1 ] groundAngle [ 1.3 ] }
+Fog { color 0.7 0.7 0.75 fogType "EXPONENTIAL" visibilityRange 20 }
+DirectionalLight { direction 0.5 -0.6 -1 }
+Transform { rotation 1 0 0 0.4 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.9 0.6 0.2 } }
+  geometry Cylinder { radius 1 height 2 } } }
+Transform { translation 2.5 0 -6 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.3 0.9 0.3 } }
+  geometry Sphere { radius 1.5 } } }
+)";
+
+// A PixelTexture (RGB, magnified, repeated and transformed) on a box, an intensity texture on
+// a sphere, under a point light.
+const char* const kTextureScene = R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+Viewpoint { position 0 0 5 }
+PointLight { location 0 2 4 }
+Transform { translation -1 0 0 rotation 0.3 1 0 0.6 children Shape {
+  appearance Appearance {
+    material Material { }
+    texture PixelTexture { image 2 2 3 0xFF0000 0x00FF00 0x0000FF 0xFFFFFF }
+    textureTransform TextureTransform { scale 2 1 rotation 0.3 } }
+  geometry Box { size 1.4 1.4 1.4 } } }
+Transform { translation 1.2 0 0 children Shape {
+  appearance Appearance {
+    material Material { diffuseColor 1 0.5 0.2 }
+    texture PixelTexture { image 2 1 1 0x40 0xFF } }
+  geometry Sphere { radius 0.9 } } }
+)";
+
+// Transparent shapes over each other and over an opaque one: the ray tracer refracts with
+// indexOfRefraction 1 (straight through), the rasteriser blends back to front.
+const char* const kTransparencyScene = R"(#VRML V2.0 utf8
+Viewpoint { position 0 0 6 }
+Background { skyColor 0.2 0.3 0.4 }
+DirectionalLight { direction -0.2 -0.4 -1 }
+Transform { translation 0 0 -2 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.9 0.9 0.2 } }
+  geometry Box { size 3 1 0.5 } } }
+Transform { translation -0.4 0 0 children Shape {
+  appearance Appearance { material Material { diffuseColor 0.2 0.4 1 transparency 0.6 } }
+  geometry Sphere { radius 1 } } }
+Transform { translation 0.8 0.3 1 children Shape {
+  appearance Appearance { material Material { diffuseColor 1 0.2 0.2 transparency 0.3 } }
+  geometry Box { size 1 1 1 } } }
+)";
+
+struct ComparedScene {
+    const char* name;
+    const char* text;
+};
+
+const ComparedScene kScenes[] = {
+    {"all-light-types", kLightsScene},       {"headlight-colours", kHeadlightColoursScene},
+    {"background-fog", kBackgroundFogScene}, {"textures", kTextureScene},
+    {"transparency", kTransparencyScene},
+};
+
+TEST_F(RendererTest, PhongMatchesTheRayTracerOnWrittenScenes) {
+    for (const ComparedScene& compared : kScenes) {
+        SCOPED_TRACE(compared.name);
+        const scene::RenderScene scene = test::sceneFromText(compared.text);
+        EXPECT_LE(traceRelativeMse(scene, compared.name, kWidth, kHeight), 0.01);
+    }
+}
+
+// Smooth HDR images (values above 1) for the HDR texture nodes: a colour gradient per face.
+image::Image gradientImage(int size, glm::vec3 base) {
+    image::Image img(size, size, 3);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            img.setRgb(x, y,
+                       base * (0.5f + 2.0f * float(x) / float(size)) +
+                           glm::vec3(0.0f, 0.0f, float(y) / float(size)));
+    return img;
+}
+
+TEST_F(RendererTest, PhongMatchesTheRayTracerWithHdrTexturesAndTexGen) {
+    // The paper's Table 5 pairing: HDRImageTexture with TexGen SPHERE_MAP (eye-space
+    // reflection), HDRICubeMapTexture with TexGen CUBE_MAP (world-space reflection), exposures.
+    const lumo::test::ScratchDir dir;
+    image::writeImage(dir / "sphere.pfm", gradientImage(32, {1.0f, 0.6f, 0.3f}), {});
+    const char* faces[] = {"right", "left", "top", "bottom", "front", "back"};
+    const glm::vec3 tints[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+    for (int f = 0; f < 6; ++f)
+        image::writeImage(dir / (std::string(faces[f]) + ".pfm"), gradientImage(16, tints[f]), {});
+    const std::string text = R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+Viewpoint { position 0 0.3 5 }
+DirectionalLight { direction 0 -0.3 -1 ambientIntensity 0.2 }
+Transform { translation -1.1 0 0 children Shape {
+  appearance Appearance { material Material { }
+    texture HDRImageTexture { url "sphere.pfm" exposure 1.5 }
+    texgen TexGen { mode "SPHERE_MAP" } }
+  geometry Sphere { radius 1 } } }
+Transform { translation 1.1 0 0 children Shape {
+  appearance Appearance { material Material { }
+    texture HDRICubeMapTexture { urlright "right.pfm" urlleft "left.pfm" urltop "top.pfm"
+      urlbottom "bottom.pfm" urlfront "front.pfm" urlback "back.pfm" exposure 0.5 }
+    texgen TexGen { mode "CUBE_MAP" } }
+  geometry Sphere { radius 1 } } }
+)";
+    const scene::RenderScene scene = test::sceneFromText(text, (dir / "hdr.wrl").string());
+    ASSERT_EQ(scene.textures.size(), 2u);
+    EXPECT_LE(traceRelativeMse(scene, "hdr-texgen", kWidth, kHeight), 0.01);
+
+    // The same faces as a Background panorama (its top face left out: the sky bands show
+    // there), behind a lit box.
+    const scene::RenderScene panorama = test::sceneFromText(R"(#VRML V2.0 utf8
+Viewpoint { position 0 0 5 orientation 1 0.3 0 0.5 }
+Background { skyColor [ 0.3 0.3 0.6, 0.8 0.7 0.6 ] skyAngle [ 1.2 ]
+  rightUrl "right.pfm" leftUrl "left.pfm" bottomUrl "bottom.pfm" frontUrl "front.pfm"
+  backUrl "back.pfm" }
+DirectionalLight { direction -0.2 -0.4 -1 }
+Shape { appearance Appearance { material Material { diffuseColor 0.5 0.8 0.5 } }
+  geometry Box { size 1.5 1.5 1.5 } }
+)",
+                                                            (dir / "panorama.wrl").string());
+    EXPECT_LE(traceRelativeMse(panorama, "panorama", kWidth, kHeight), 0.01);
+}
+
+TEST_F(RendererTest, LineAndPointSetsAreDrawnUnlitInTheirColours) {
+    const scene::RenderScene scene = test::sceneFromText(R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+Shape { appearance Appearance { material Material { emissiveColor 0.5 1 0.25 } }
+  geometry IndexedLineSet { coord Coordinate { point [ -4 0 0, 4 0 0 ] } coordIndex [ 0 1 ] } }
+Shape { geometry PointSet { coord Coordinate { point [ 0 2 0 ] }
+  color Color { color [ 1 0 1 ] } } }
+)");
+    const image::Image gl = renderRaster(scene, 33, 25);
+    // The default camera (z = 10, fieldOfView pi / 4 on the 25-pixel side) sees 10 tan(pi / 8)
+    // = 4.142 units per 12.5 pixels at z = 0: the line's 8 units cover 24.1 pixels of the middle
+    // row, and the point at y = 2 lands 6.04 pixels above the centre, in pixel (16, 6).
+    int lineHits = 0;
+    for (int x = 0; x < 33; ++x)
+        if (gl.rgb(x, 12) == glm::vec3(0.5f, 1.0f, 0.25f)) ++lineHits;
+    EXPECT_GE(lineHits, 23);
+    EXPECT_LE(lineHits, 25);
+    EXPECT_EQ(gl.rgb(16, 6), glm::vec3(1.0f, 0.0f, 1.0f));
+    EXPECT_EQ(gl.rgb(2, 2), glm::vec3(0.0f));
+}
+
+TEST_F(RendererTest, ShadingModesAgreeOnAFlatFaceUnderADirectionalLight) {
+    // On a plane under a directional light with no specular, N . L is constant: flat, Gouraud
+    // and Phong give the same colour, the ray tracer's.
+    const scene::RenderScene scene = test::sceneFromText(R"(#VRML V2.0 utf8
+NavigationInfo { headlight FALSE }
+DirectionalLight { direction 0.2 -0.5 -1 intensity 0.8 ambientIntensity 0.25 }
+Shape { appearance Appearance { material Material { diffuseColor 0.7 0.5 0.3 } }
+  geometry Box { size 8 8 0.1 } }
+)");
+    const image::Image rt = test::renderTrace(scene, 32, 24);
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
+        const image::Image gl = renderRaster(scene, 32, 24, {.shading = mode});
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(gl.at(16, 12, c), rt.at(16, 12, c), 1e-4 * rt.at(16, 12, c) + 1e-6)
+                << "mode " << int(mode) << " channel " << c;
+    }
+}
+
+TEST_F(RendererTest, PhongSpecularDiffersFromBlinnOnlyInTheHighlight) {
+    const scene::RenderScene scene = test::sceneFromText(kLightsScene);
+    const image::Image blinn = renderRaster(scene, 48, 36);
+    const image::Image phong = renderRaster(scene, 48, 36, {.specular = SpecularModel::Phong});
+    double difference = 0;
+    for (std::size_t i = 0; i < blinn.valueCount(); ++i)
+        difference += std::abs(blinn.values()[i] - phong.values()[i]);
+    EXPECT_GT(difference, 0.1);  // the sphere's highlight moves and narrows
+}
+
+TEST_F(RendererTest, RenderingAThenBThenAGivesIdenticalImages) {
+    const scene::RenderScene a = test::sceneFromText(kTextureScene);
+    const scene::RenderScene b = test::sceneFromText(kBackgroundFogScene);
+    const image::Image first = renderRaster(a, kWidth, kHeight);
+    const image::Image other = renderRaster(b, kWidth, kHeight, {.shading = ShadingMode::Gouraud});
+    const image::Image again = renderRaster(a, kWidth, kHeight);
+    ASSERT_EQ(first.valueCount(), again.valueCount());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < first.valueCount(); ++i)
+        if (first.values()[i] != again.values()[i]) ++differing;
+    EXPECT_EQ(differing, 0u);
+    EXPECT_NE(other.values()[0], first.values()[0]);
+}
+
+}  // namespace
+}  // namespace lumo::raster
