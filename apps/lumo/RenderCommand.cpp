@@ -81,6 +81,17 @@ raster::ShadingMode shadingMode(const std::string& name) {
     return raster::ShadingMode::Phong;
 }
 
+// CSG shapes have no mesh: only the ray tracer draws them.
+void warnAboutCsg(const scene::RenderScene& scene, const std::string& path) {
+    std::size_t csg = 0;
+    for (const scene::Shape& shape : scene.shapes) csg += shape.solid >= 0 && shape.mesh < 0;
+    if (csg > 0)
+        std::fprintf(stderr,
+                     "%s: warning: %zu CSG shape(s) not drawn: the real-time renderer has no "
+                     "CSG yet (lumo trace draws them)\n",
+                     path.c_str(), csg);
+}
+
 void runRender(const RenderCliOptions& options) {
     const auto outputFormat = image::requireOutputFormat(options.output);
     const auto [width, height] = parseImageSize(options.size);
@@ -103,6 +114,7 @@ void runRender(const RenderCliOptions& options) {
 
     for (std::size_t frame = 0; frame < frames.times.size(); ++frame) {
         const scene::RenderScene scene = file.build(frames.times[frame]);
+        if (frame == 0) warnAboutCsg(scene, options.scene);
         const raster::GpuScene gpu(scene);
         const raster::ViewSetup view =
             raster::makeViewSetup(scene.camera, width, height, gpu.bounds());

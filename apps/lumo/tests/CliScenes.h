@@ -18,6 +18,16 @@ inline constexpr const char* kLitSphereScene =
     "  geometry Sphere { radius 2 }\n"
     "}\n";
 
+// lumo's CSG node: the sphere with a unit box cut out where it faces the camera (the box spans
+// z 1.5 .. 2.5, so the centre ray meets the cavity's floor at z = 1.5, 8.5 from the camera).
+inline constexpr const char* kCsgSphereScene =
+    "#VRML V2.0 utf8\n"
+    "NavigationInfo { headlight FALSE }\n"
+    "DirectionalLight { direction 0 0 -1 }\n"
+    "CSG { operation \"DIFFERENCE\" children [\n"
+    "  Shape { appearance Appearance { material Material { } } geometry Sphere { radius 2 } }\n"
+    "  Transform { translation 0 0 2 children Shape { geometry Box { size 1 1 1 } } } ] }\n";
+
 // The same sphere riding a PositionInterpolator across the view over a 10 s loop: far to the
 // left at t = 0 (the centre pixel shows the sky), on the axis at t = 5 s.
 inline constexpr const char* kMovingSphereScene =

@@ -48,6 +48,17 @@ TEST_F(RenderCli, RendersTheSphereLitHeadOnOverTheBackground) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], 1.0f, 2e-3f);
 }
 
+// The rasteriser has no CSG yet: it says so rather than dropping the shape silently.
+TEST_F(RenderCli, CsgShapesAreAWarning) {
+    std::ofstream(dir / "csg.wrl") << test::kCsgSphereScene;
+    const CliRun run = lumo(dir, "render " + quoted(dir / "csg.wrl") + " -o " +
+                                     quoted(dir / "csg.exr") + " --size 9x7");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, (dir / "csg.wrl").string() +
+                           ": warning: 1 CSG shape(s) not drawn: the real-time renderer has no CSG "
+                           "yet (lumo trace draws them)\n");
+}
+
 TEST_F(RenderCli, ExposureScalesHdrOutputByTwoToTheEv) {
     ASSERT_EQ(render("base.exr").exitCode, 0);
     const CliRun run = render("bright.exr", "--exposure 2");

@@ -82,6 +82,18 @@ TEST_F(TraceCli, BadSizeIsAnErrorWithNoOutputInTraceAndRender) {
     }
 }
 
+// A CSG file renders with its exact solid: the centre ray goes through the cut-out box.
+TEST_F(TraceCli, CsgNodeRendersItsSolid) {
+    std::ofstream(dir / "csg.wrl") << test::kCsgSphereScene;
+    const CliRun run =
+        lumo(dir, "trace " + quoted(dir / "csg.wrl") + " -o " + quoted(dir / "csg.exr") +
+                      " --size 33x25 --filter box --mode path --spp 1 --aov depth");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+    const image::Image depth = image::readImage(dir / "csg.depth.exr");
+    EXPECT_NEAR(depth.rgb(16, 12).r, 8.5f, 0.005f);
+}
+
 // Path mode writes the image and one file per AOV, named OUT.NAME.EXT.
 TEST_F(TraceCli, PathModeWritesTheImageAndEachAovBesideIt) {
     const CliRun run =

@@ -172,6 +172,9 @@ constexpr NodeSpec kExtensions[] = {
      "e MFString urlbottom [] e MFString urlfront [] e MFString urlback [] "
      "e SFFloat exposure 1.0"},
     {"TexGen", "e SFString mode \"SPHERE_MAP\""},
+    // lumo's constructive solid geometry for the ray tracer (issue 5): two operands, each a
+    // Shape of a primitive, a Transform around one, or a CSG.
+    {"CSG", "e SFString operation \"UNION\" e MFNode children []"},
     // Castle Game Engine's Teapot fields (its corpus files use them); the paper's Teapot {} is
     // the same node with the defaults.
     {"Teapot",

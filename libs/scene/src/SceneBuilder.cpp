@@ -150,6 +150,8 @@ private:
             traverseInline(graph, node, world, lights);
         } else if (type == "Shape") {
             addShape(graph, node, world, lights);
+        } else if (type == "CSG") {
+            addCsgShape(graph, resolved, node, world, lights);
         } else if (isLight(node)) {
             // X3D's global (TRUE for Point and Spot lights, as VRML97 has them); scoped lights
             // were added by the parent (traverseChildren).
@@ -629,6 +631,129 @@ private:
         return static_cast<int>(scene_.solids.size() - 1);
     }
 
+    static bool isPrimitive(const std::string& type) {
+        return type == "Box" || type == "Sphere" || type == "Cylinder" || type == "Cone";
+    }
+
+    // The exact solid of a Box, Sphere, Cylinder or Cone node (its side/top/bottom flags too).
+    int addPrimitiveSolid(const Node& node) {
+        const std::string& type = node.type->name;
+        const SolidKind kind = type == "Box"      ? SolidKind::Box
+                               : type == "Sphere" ? SolidKind::Sphere
+                               : type == "Cone"   ? SolidKind::Cone
+                                                  : SolidKind::Cylinder;
+        const int index = addSolid(kind);
+        Solid& solid = scene_.solids.back();
+        if (type == "Box") solid.boxSize = value<glm::vec3>(node, "size");
+        if (type == "Sphere") solid.radius = value<float>(node, "radius");
+        if (type == "Cylinder") {
+            solid.radius = value<float>(node, "radius");
+            solid.height = value<float>(node, "height");
+            solid.side = value<bool>(node, "side");
+            solid.top = value<bool>(node, "top");
+            solid.bottom = value<bool>(node, "bottom");
+        }
+        if (type == "Cone") {
+            solid.radius = value<float>(node, "bottomRadius");
+            solid.height = value<float>(node, "height");
+            solid.side = value<bool>(node, "side");
+            solid.bottom = value<bool>(node, "bottom");
+            solid.top = false;
+        }
+        return index;
+    }
+
+    // --- CSG (lumo's extension node) ----------------------------------------------------------
+
+    // CSG { operation "UNION" | "INTERSECTION" | "DIFFERENCE" children [ A B ] }: A and B are
+    // Shapes of a Box, Sphere, Cylinder or Cone, Transforms around one such, or CSG nodes. One
+    // Shape holds the tree (RenderScene::solids) for the ray tracer, every leaf with its own
+    // material; it has no mesh, so the rasteriser does not draw it (lumo render says so).
+    void addCsgShape(const SceneGraph& graph, NodeHandle handle, const Node& node,
+                     const glm::mat4& world, const std::vector<std::uint32_t>& lights) {
+        const std::size_t solidsBefore = scene_.solids.size();
+        bool lit = false;
+        const int root = csgOperand(graph, handle, glm::mat4(1.0f), lit, 0);
+        if (root < 0) {
+            scene_.solids.resize(solidsBefore);
+            return;
+        }
+        Shape shape;
+        shape.worldFromObject = world;
+        shape.name = shapeName(node);
+        shape.solid = root;
+        shape.material = scene_.solids[solidsBefore].material;
+        if (lit) shape.lights = lights;
+        scene_.shapes.push_back(std::move(shape));
+        litShapes_.push_back(lit);
+    }
+
+    // The solid index of one CSG operand in its parent's frame; -1 (with a warning) when the
+    // node is none of the above. `lit`: whether any leaf has a Material.
+    int csgOperand(const SceneGraph& graph, NodeHandle handle, const glm::mat4& parentFromOperand,
+                   bool& lit, int depth) {
+        if (handle.isNull()) return -1;
+        const Node& node = graph.node(handle);
+        const std::string& type = node.type->name;
+        if (depth > options_.graph.maxProtoDepth) {
+            warn(node.location, "CSG nested deeper than " +
+                                    std::to_string(options_.graph.maxProtoDepth) + "; skipped");
+            return -1;
+        }
+        if (type == "Transform" || type == "CSG") {
+            const std::vector<NodeHandle>& list = children(node, "children");
+            const std::size_t wanted = type == "CSG" ? 2 : 1;
+            if (list.size() != wanted) {
+                warn(node.location, (type == "CSG" ? type : type + " inside CSG") +
+                                        " needs exactly " + std::to_string(wanted) +
+                                        (wanted == 1 ? " child" : " children") + ", got " +
+                                        std::to_string(list.size()) + "; CSG skipped");
+                return -1;
+            }
+            if (type == "Transform")
+                return csgOperand(graph, graph.resolve(list[0]),
+                                  parentFromOperand * transformMatrix(node), lit, depth + 1);
+            const std::string& operation = value<std::string>(node, "operation");
+            const std::optional<SolidKind> kind =
+                operation == "UNION"          ? SolidKind::Union
+                : operation == "INTERSECTION" ? std::optional(SolidKind::Intersection)
+                : operation == "DIFFERENCE"   ? std::optional(SolidKind::Difference)
+                                              : std::nullopt;
+            if (!kind) {
+                warn(node.location, "CSG.operation \"" + operation +
+                                        "\" is not UNION, INTERSECTION or DIFFERENCE; CSG skipped");
+                return -1;
+            }
+            const int a =
+                csgOperand(graph, graph.resolve(list[0]), glm::mat4(1.0f), lit, depth + 1);
+            const int b =
+                csgOperand(graph, graph.resolve(list[1]), glm::mat4(1.0f), lit, depth + 1);
+            if (a < 0 || b < 0) return -1;
+            const int index = addSolid(*kind);
+            scene_.solids[static_cast<std::size_t>(index)].operands = {a, b};
+            scene_.solids[static_cast<std::size_t>(index)].parentFromSolid = parentFromOperand;
+            return index;
+        }
+        if (type == "Shape") {
+            const NodeHandle geometry = graph.resolve(value<NodeHandle>(node, "geometry"));
+            if (!geometry.isNull() && isPrimitive(graph.node(geometry).type->name)) {
+                Shape leaf;
+                leaf.material = unlitMaterial();
+                const NodeHandle appearance = graph.resolve(value<NodeHandle>(node, "appearance"));
+                if (!appearance.isNull() && applyAppearance(graph, graph.node(appearance), leaf))
+                    lit = true;
+                const int index = addPrimitiveSolid(graph.node(geometry));
+                scene_.solids[static_cast<std::size_t>(index)].material = leaf.material;
+                scene_.solids[static_cast<std::size_t>(index)].parentFromSolid = parentFromOperand;
+                return index;
+            }
+        }
+        warn(node.location, type +
+                                " cannot be a CSG operand (expected a Shape of a Box, Sphere, "
+                                "Cylinder or Cone, a Transform around one, or a CSG); CSG skipped");
+        return -1;
+    }
+
     static std::optional<TriangleSetKind> triangleSetKind(const std::string& type) {
         if (type == "TriangleSet" || type == "IndexedTriangleSet")
             return TriangleSetKind::Triangles;
@@ -684,33 +809,9 @@ private:
     bool addGeometry(const SceneGraph& graph, NodeHandle handle, const Node& node, Shape& shape) {
         const std::string& type = node.type->name;
         const auto key = std::make_pair(&graph, handle.index);
-        const bool primitive =
-            type == "Box" || type == "Sphere" || type == "Cylinder" || type == "Cone";
-        if (primitive) {
-            // One Solid per shape (it carries the shape's material); the mesh is shared.
-            const SolidKind kind = type == "Box"      ? SolidKind::Box
-                                   : type == "Sphere" ? SolidKind::Sphere
-                                   : type == "Cone"   ? SolidKind::Cone
-                                                      : SolidKind::Cylinder;
-            shape.solid = addSolid(kind);
-            Solid& solid = scene_.solids.back();
-            if (type == "Box") solid.boxSize = value<glm::vec3>(node, "size");
-            if (type == "Sphere") solid.radius = value<float>(node, "radius");
-            if (type == "Cylinder") {
-                solid.radius = value<float>(node, "radius");
-                solid.height = value<float>(node, "height");
-                solid.side = value<bool>(node, "side");
-                solid.top = value<bool>(node, "top");
-                solid.bottom = value<bool>(node, "bottom");
-            }
-            if (type == "Cone") {
-                solid.radius = value<float>(node, "bottomRadius");
-                solid.height = value<float>(node, "height");
-                solid.side = value<bool>(node, "side");
-                solid.bottom = value<bool>(node, "bottom");
-                solid.top = false;
-            }
-        }
+        const bool primitive = isPrimitive(type);
+        // One Solid per shape (it carries the shape's material); the mesh is shared.
+        if (primitive) shape.solid = addPrimitiveSolid(node);
         if (const auto it = meshes_.find(key); it != meshes_.end()) {
             (type == "IndexedLineSet" || type == "PointSet" ? shape.lines : shape.mesh) =
                 it->second;

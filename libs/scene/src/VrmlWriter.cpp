@@ -714,6 +714,20 @@ std::string extensionLibraryText(WriteEncoding encoding) {
            "{\n"
            "  Sphere { }\n"
            "}\n"
+           "# CSG as a Group of its two operands (their union, whatever the operation).\n"
+           "PROTO CSG [\n"
+           "  " +
+           exposed +
+           " SFString operation \"UNION\"\n"
+           "  " +
+           exposed +
+           " MFNode children [ ]\n"
+           "]\n"
+           "{\n"
+           "  Group {\n"
+           "    children IS children\n"
+           "  }\n"
+           "}\n"
            "# Appearance with lumo's texgen field, which the fallback ignores.\n"
            "PROTO HDRAppearance [\n"
            "  " +

@@ -12,10 +12,10 @@ TEST(NodeTypes, HasAllVrml97NodesAndTheExtensions) {
     for (const NodeType* type : builtinNodeTypes())
         (type->isExtension ? extensions : type->isX3d ? x3d : standard)++;
     EXPECT_EQ(standard, 54);
-    EXPECT_EQ(extensions, 4);
+    EXPECT_EQ(extensions, 5);
     EXPECT_EQ(x3d, 19);
     for (const char* name : {"Anchor", "IndexedFaceSet", "WorldInfo", "Script", "HDRImageTexture",
-                             "HDRICubeMapTexture", "TexGen", "Teapot"})
+                             "HDRICubeMapTexture", "TexGen", "Teapot", "CSG"})
         EXPECT_NE(findNodeType(name), nullptr) << name;
     EXPECT_EQ(findNodeType("transform"), nullptr);
     EXPECT_EQ(findNodeType("MetadataString"), nullptr);

@@ -431,7 +431,7 @@ TEST(VrmlWriter, ExtensionLibraryGivesStandardFallbacks) {
     std::ofstream(dir / "lumo-extensions.wrl", std::ios::binary) << extensionLibraryText();
     const LoadedSceneGraph library =
         parsed(extensionLibraryText(), (dir / "lumo-extensions.wrl").string());
-    EXPECT_EQ(library.graph.protos.size(), 5u);
+    EXPECT_EQ(library.graph.protos.size(), 6u);
     // A browser without urn:lumo: gets the library's PROTOs: written without the URN here.
     std::string written = writeVrml(parsed(kHdrScene).graph);
     for (const char* name :
@@ -462,7 +462,26 @@ TEST(VrmlWriter, ExtensionLibraryGivesStandardFallbacks) {
     EXPECT_EQ(cube.field("url")->as<std::vector<std::string>>(), std::vector<std::string>{"f.hdr"});
     // The X3D library parses too.
     const LoadedSceneGraph x3d = parsed(extensionLibraryText(WriteEncoding::X3dClassic), "l.x3dv");
-    EXPECT_EQ(x3d.graph.protos.size(), 5u);
+    EXPECT_EQ(x3d.graph.protos.size(), 6u);
+}
+
+// A standard browser shows lumo's CSG node as a Group of its two operands.
+TEST(VrmlWriter, CsgFallsBackToAGroupOfItsOperands) {
+    lumo::test::ScratchDir dir;
+    std::ofstream(dir / "lumo-extensions.wrl", std::ios::binary) << extensionLibraryText();
+    std::string written =
+        writeVrml(parsed("#VRML V2.0 utf8\nCSG { operation \"INTERSECTION\" children [\n"
+                         "  Shape { geometry Sphere { } } Shape { geometry Box { } } ] }\n")
+                      .graph);
+    const std::string urn = ", \"urn:lumo:CSG\"";
+    ASSERT_NE(written.find(urn), std::string::npos) << written;
+    written.erase(written.find(urn), urn.size());
+    const LoadedSceneGraph loaded =
+        parsed(written, (dir / "scene.wrl").string(), SceneGraphOptions{});
+    const SceneGraph& graph = loaded.graph;
+    const Node& group = graph.node(graph.resolve(graph.roots.at(0)));
+    EXPECT_EQ(group.type, findNodeType("Group"));
+    EXPECT_EQ(group.field("children")->as<std::vector<NodeHandle>>().size(), 2u);
 }
 
 TEST(VrmlWriter, WithoutExtensionProtosExtensionNodesStayLumoOnly) {

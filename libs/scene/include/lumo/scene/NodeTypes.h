@@ -1,6 +1,7 @@
 // The built-in node types: every VRML97 node (ISO/IEC 14772-1 clause 6, 54 nodes) with each
 // field's name, type, access and default, plus the HDR extension nodes of the paper
-// (HDRImageTexture, HDRICubeMapTexture, TexGen, Teapot, and Appearance.texgen), plus the X3D
+// (HDRImageTexture, HDRICubeMapTexture, TexGen, Teapot, and Appearance.texgen) and lumo's CSG
+// { operation children } for the ray tracer, plus the X3D
 // nodes the corpus uses (ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture,
 // TextureCoordinateGenerator, the six triangle sets, ColorRGBA, KeySensor, MultiTexture,
 // TextureProperties, ...) and the X3D fields of VRML97 nodes (lights' `global`, the primitives'
@@ -53,7 +54,7 @@ struct NodeType {
     std::vector<FieldSpec> fields;
     // A PROTO or EXTERNPROTO declared in a file (its fields are the interface).
     bool isProto = false;
-    // Not in ISO/IEC 14772-1: the paper's HDR nodes and Teapot.
+    // Not in ISO/IEC 14772-1: the paper's HDR nodes, Teapot and lumo's CSG.
     bool isExtension = false;
     // An X3D node (ISO/IEC 19775-1) that VRML97 does not have.
     bool isX3d = false;
