@@ -5,23 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "lumo/scene/SceneBuilder.h"
+#include "SceneTextBuild.h"
 
 namespace lumo::scene {
 namespace {
 
-struct CsgBuild {
-    RenderScene scene;
-    std::string messages;
-};
+using CsgBuild = test::SceneTextBuild;
 
 CsgBuild buildCsg(const std::string& body) {
-    const LoadedSceneGraph loaded = loadSceneGraphFromText("#VRML V2.0 utf8\n" + body, "c.wrl");
-    std::vector<Diagnostic> diagnostics = loaded.graph.diagnostics;
-    CsgBuild built;
-    built.scene = buildRenderScene(loaded.graph, {}, diagnostics);
-    for (const Diagnostic& d : diagnostics) built.messages += d.str() + "\n";
-    return built;
+    return test::buildSceneText("#VRML V2.0 utf8\n" + body, "c.wrl");
 }
 
 TEST(CsgNode, NestedOperationsBecomeOneShapeWithASolidTree) {

@@ -5,23 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "lumo/scene/SceneBuilder.h"
+#include "SceneTextBuild.h"
 
 namespace lumo::scene {
 namespace {
 
-struct X3dBuild {
-    RenderScene scene;
-    std::string messages;
-};
+using X3dBuild = test::SceneTextBuild;
 
 X3dBuild buildX3d(const std::string& body) {
-    const LoadedSceneGraph loaded = loadSceneGraphFromText("#X3D V3.3 utf8\n" + body, "x.x3dv");
-    std::vector<Diagnostic> diagnostics = loaded.graph.diagnostics;
-    X3dBuild built;
-    built.scene = buildRenderScene(loaded.graph, {}, diagnostics);
-    for (const Diagnostic& d : diagnostics) built.messages += d.str() + "\n";
-    return built;
+    return test::buildSceneText("#X3D V3.3 utf8\n" + body, "x.x3dv");
 }
 
 const char* kLitBox =
