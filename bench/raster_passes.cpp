@@ -17,6 +17,7 @@
 // Both use a non-debug context (as view3dscene's) and fail on any glGetError at the end.
 //   raster_passes SCENE [--sky | --env FILE] [--size 1280x720] [--frames 30] [--warmup 5]
 //                 [--window SECONDS] [--shading phong|gouraud|flat] [--hdr-format F]
+//                 [--anisotropy N] [--detail-tolerance PIXELS]
 // The tone-map parameters (ACES, exposure 0) are resolved once from the first frame.
 #include <algorithm>
 #include <chrono>
@@ -55,7 +56,9 @@ struct BenchOptions {
     app::SceneCliOptions sceneOptions;
     int frames = 30;
     int warmup = 5;
-    double windowSeconds = 0.0;  // 0: headless
+    double windowSeconds = 0.0;    // 0: headless
+    float anisotropy = 16.0f;      // GpuSceneOptions::maxAnisotropy
+    float detailTolerance = 0.5f;  // FrameSettings::detailTolerancePixels
 };
 
 double median(std::vector<double> values) {
@@ -81,16 +84,18 @@ class Frame {
 public:
     // `transfer`: the tone map's encoding (Linear where the target encodes sRGB itself).
     Frame(const scene::RenderScene& scene, int width, int height, raster::ShadingMode shading,
-          gl::TextureFormat hdrFormat,
+          gl::TextureFormat hdrFormat, const raster::GpuSceneOptions& upload,
+          float detailTolerancePixels,
           image::TransferFunction transfer = image::TransferFunction::Srgb)
         : transfer_(transfer),
           shaders_(raster::rasterShaderLibrary()),
           renderer_(shaders_),
           toneMap_(shaders_),
-          gpu_(scene),
+          gpu_(scene, upload),
           view_(raster::makeViewSetup(scene.camera, width, height, gpu_.bounds())) {
         settings_.shading = shading;
         settings_.hdrFormat = hdrFormat;
+        settings_.detailTolerancePixels = detailTolerancePixels;
     }
 
     // The HDR frame and its tone map; the passes timed where `toneMap` is given (the tone map's
@@ -108,6 +113,8 @@ public:
     const std::optional<raster::PassTimings>& passTimings() const {
         return renderer_.passTimings();
     }
+    std::size_t drawnRectangles() const { return renderer_.drawnRegion().rects.size(); }
+    std::size_t trianglesDrawn() const { return renderer_.trianglesDrawn(); }
     // Percent of the frame's pixels in its drawn region (what the tone map reads).
     double drawnPercent() const {
         long long pixels = 0;
@@ -171,7 +178,8 @@ private:
 void runHeadless(const BenchOptions& options, const scene::RenderScene& scene, int width,
                  int height, raster::ShadingMode shading, gl::TextureFormat hdrFormat) {
     gl::Context context = gl::Context::createHeadless({.debug = false});
-    Frame frame(scene, width, height, shading, hdrFormat);
+    Frame frame(scene, width, height, shading, hdrFormat, {.maxAnisotropy = options.anisotropy},
+                options.detailTolerance);
     gl::Elapsed tone;
     for (int i = 0; i < options.warmup; ++i) frame.draw(context.stateCache(), &tone);
     PassStatistics statistics;
@@ -195,12 +203,13 @@ void runHeadless(const BenchOptions& options, const scene::RenderScene& scene, i
     const double cpuPerFrame = (gl::processCpuMilliseconds() - cpuStart) / options.frames;
     throwOnGlError("while rendering");
     std::printf(
-        "%s %dx%d %s (%s, %s), median of %d frames, ms per pass wall/CPU (glFinish to "
-        "glFinish): %s; frame wall ms %.2f (%.1f frames/s); CPU ms per frame %.2f; drawn region "
-        "%.0f%% of the frame\n",
+        "%s %dx%d %s (%s, %s, %gx anisotropy), median of %d frames, ms per pass wall/CPU "
+        "(glFinish to glFinish): %s; frame wall ms %.2f (%.1f frames/s); CPU ms per frame %.2f; "
+        "drawn region %.0f%% of the frame in %zu rectangles; %zu triangles drawn\n",
         options.scene.c_str(), width, height, context.renderer().c_str(), options.shading.c_str(),
-        options.hdrFormat.c_str(), options.frames, statistics.report().c_str(), median(wall),
-        1000.0 / median(wall), cpuPerFrame, frame.drawnPercent());
+        options.hdrFormat.c_str(), double(options.anisotropy), options.frames,
+        statistics.report().c_str(), median(wall), 1000.0 / median(wall), cpuPerFrame,
+        frame.drawnPercent(), frame.drawnRectangles(), frame.trianglesDrawn());
 }
 
 // Whether the window's back buffer is sRGB-encoded: then, with GL_FRAMEBUFFER_SRGB on (the
@@ -247,6 +256,7 @@ void runWindow(const BenchOptions& options, const scene::RenderScene& scene, int
     context.framebufferSize(pixelsWide, pixelsHigh);
     const bool srgbWindow = windowEncodesSrgb();
     Frame frame(scene, pixelsWide, pixelsHigh, shading, hdrFormat,
+                {.maxAnisotropy = options.anisotropy}, options.detailTolerance,
                 srgbWindow ? image::TransferFunction::Linear : image::TransferFunction::Srgb);
     const gl::Framebuffer window = gl::Framebuffer::windowTarget(pixelsWide, pixelsHigh);
     const auto draw = [&] { frame.present(context.stateCache(), window); };
@@ -269,11 +279,13 @@ void runWindow(const BenchOptions& options, const scene::RenderScene& scene, int
     const double cpuPerFrame = (gl::processCpuMilliseconds() - cpuStart) / frames;
     throwOnGlError("while presenting");
     std::printf(
-        "%s window %dx%d (%s) %s (%s, %s): %d frames in %.2f s = %.2f frames/s (%.1f ms/frame, CPU "
+        "%s window %dx%d (%s) %s (%s, %s, %gx anisotropy): %d frames in %.2f s = %.2f frames/s "
+        "(%.1f ms/frame, CPU "
         "%.1f ms/frame)\n",
         options.scene.c_str(), pixelsWide, pixelsHigh, srgbWindow ? "sRGB" : "linear",
-        context.renderer().c_str(), options.shading.c_str(), options.hdrFormat.c_str(), frames,
-        elapsedMs / 1000.0, 1000.0 * frames / elapsedMs, elapsedMs / frames, cpuPerFrame);
+        context.renderer().c_str(), options.shading.c_str(), options.hdrFormat.c_str(),
+        double(options.anisotropy), frames, elapsedMs / 1000.0, 1000.0 * frames / elapsedMs,
+        elapsedMs / frames, cpuPerFrame);
 }
 
 }  // namespace
@@ -301,6 +313,15 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--warmup", options.warmup, "Frames drawn before timing")
         ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
+    app.add_option("--anisotropy", options.anisotropy,
+                   "Most anisotropy of mipmapped textures (1: trilinear only)")
+        ->check(CLI::Range(1.0f, 16.0f))
+        ->capture_default_str();
+    app.add_option("--detail-tolerance", options.detailTolerance,
+                   "Pixels a curved primitive's cut may stray from its outline (0: the scene "
+                   "builder's meshes)")
+        ->check(CLI::Range(0.0f, 100.0f))
         ->capture_default_str();
     app.add_option("--window", options.windowSeconds,
                    "Seconds of frames in a window (under xvfb-run) instead of headless")

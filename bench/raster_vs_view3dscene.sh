@@ -5,8 +5,12 @@
 #  - view3dscene: ../shared/peers/v3d_fps_interactive.sh reads the FPS view3dscene writes into
 #    its caption about once a second (the median of 10 readings after 6 s of settling).
 #  - lumo: raster_passes SCENE --window 10 (HDR frame with lighting per pixel, tone map drawn
-#    into the window, swap; no vsync), after 5 warm-up frames.
-# Prints one line per scene and the ratio lumo / view3dscene (> 1: lumo draws more frames).
+#    into the window, swap; no vsync), after 5 warm-up frames, twice: with lumo's default 16x
+#    anisotropic texture filtering, and with --anisotropy 1, trilinear only, as view3dscene
+#    filters textures (Castle Game Engine applies anisotropy only where an X3D
+#    TextureProperties node asks for it; these scenes have none).
+# Prints one line per scene and filtering, with the ratio lumo / view3dscene (> 1: lumo draws
+# more frames).
 #   bench/raster_vs_view3dscene.sh BUILD_BIN_DIR [SCENE...]
 # Default scenes: the corpus's cubes_mesh_large.wrl (4096 cubes) and lights.x3dv (point, spot
 # and directional lights). view3dscene redraws continuously only in EXAMINE navigation, which
@@ -42,13 +46,15 @@ for scene in "$@"; do
     # view3dscene logs to $XDG_CONFIG_HOME/view3dscene/, not into the user's folder.
     v3d=$(XDG_CONFIG_HOME=$work/config "$peers/v3d_fps_interactive.sh" "$display" "$xvfb" "$scene")
     echo "view3dscene: $v3d"
-    ours=$(DISPLAY=$display "$bin/raster_passes" "$scene" --window 10)
-    echo "lumo:        $ours"
     v3d_fps=$(sed -n 's/.*real FPS median \([0-9.]*\).*/\1/p' <<< "$v3d")
-    lumo_fps=$(sed -n 's/.* = \([0-9.]*\) frames\/s.*/\1/p' <<< "$ours")
-    if [ -n "$v3d_fps" ] && [ -n "$lumo_fps" ]; then
-        awk -v a="$lumo_fps" -v b="$v3d_fps" -v s="$(basename "$scene")" \
-            'BEGIN { printf "%s: lumo %.2f frames/s, view3dscene %.2f: ratio lumo/view3dscene %.2f\n", s, a, b, a / b }'
-    fi
+    for anisotropy in 16 1; do
+        ours=$(DISPLAY=$display "$bin/raster_passes" "$scene" --window 10 --anisotropy $anisotropy)
+        echo "lumo:        $ours"
+        lumo_fps=$(sed -n 's/.* = \([0-9.]*\) frames\/s.*/\1/p' <<< "$ours")
+        if [ -n "$v3d_fps" ] && [ -n "$lumo_fps" ]; then
+            awk -v a="$lumo_fps" -v b="$v3d_fps" -v s="$(basename "$scene")" -v f="$anisotropy" \
+                'BEGIN { printf "%s (lumo %sx anisotropy): lumo %.2f frames/s, view3dscene %.2f: ratio lumo/view3dscene %.2f\n", s, f, a, b, a / b }'
+        fi
+    done
 done
 echo "raster_vs_view3dscene: load after: $(cut -d' ' -f1-3 /proc/loadavg)"

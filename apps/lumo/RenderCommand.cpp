@@ -8,7 +8,9 @@
 // off, VRML conformance): sh, the 9-coefficient SH irradiance (E(n) = n^T M n, Ramamoorthi &
 // Hanrahan 2001), or sh+ggx, that and the split-sum GGX specular from the prefiltered cube mip
 // chain (Karis 2013; roughness from shininess, ibl.glsl). It needs --env FILE or --sky (an error
-// otherwise); the lighting is computed once, before the first frame.
+// otherwise); the lighting is computed once, before the first frame. --sh-order N (default 2)
+// sums the SH irradiance of bands l <= N instead of the 9-coefficient matrices
+// (ImageLightingOptions::shOrder).
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -21,6 +23,7 @@
 #include "SceneInput.h"
 #include "ToneMapOptions.h"
 #include "lumo/core/Error.h"
+#include "lumo/envmap/SphericalHarmonics.h"
 #include "lumo/gl/Context.h"
 #include "lumo/image/ImageFormat.h"
 #include "lumo/image/ImageIO.h"
@@ -42,6 +45,7 @@ struct RenderCliOptions {
     std::string shading = "phong";
     std::string specular = "blinn";
     std::string ibl = "off";
+    int shOrder = 2;
     SceneCliOptions sceneOptions;
     std::string frames;  // START:END:STEP, seconds
     ToneMapCliOptions toneMap;
@@ -141,7 +145,8 @@ void runRender(const RenderCliOptions& options) {
             imageLighting.emplace(
                 *scene.environment,
                 raster::ImageLightingOptions{
-                    .specular = ibl == raster::ImageBasedLighting::IrradianceAndSpecular});
+                    .specular = ibl == raster::ImageBasedLighting::IrradianceAndSpecular,
+                    .shOrder = options.shOrder});
             settings.imageLighting = &*imageLighting;
         }
         const raster::GpuScene gpu(scene);
@@ -187,6 +192,13 @@ void addRenderCommand(CLI::App& app) {
                     "Image-based lighting from --env or --sky, beyond VRML: off, sh (SH "
                     "irradiance) or sh+ggx (and GGX prefiltered specular)")
         ->check(CLI::IsMember({"off", "sh", "sh+ggx"}))
+        ->capture_default_str();
+    cmd->add_option("--sh-order", options->shOrder,
+                    "Highest SH band l of the --ibl irradiance, 0.." +
+                        std::to_string(envmap::kShMaxBands - 1) +
+                        " (2: the 9-coefficient matrices E(n) = n^T M n; 6: within 3% of the "
+                        "path tracer on the corpus probes, docs/RASTER.md)")
+        ->check(CLI::Range(0, envmap::kShMaxBands - 1))
         ->capture_default_str();
     addSceneOptions(*cmd, options->sceneOptions,
                     "drawn behind the scene instead of the Background");

@@ -2,6 +2,7 @@
 // head-on, the sky where nothing is drawn), exposure scaling of HDR output, tone-mapped PNG,
 // numbered animation frames, image-based lighting; errors exit 1 with exact messages and no
 // output. Skips, saying why, where EGL's surfaceless platform is absent.
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -107,6 +108,31 @@ TEST_F(RenderCli, IblAddsTheEnvironmentsIrradianceToLitSurfaces) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const glm::vec3 centre = image::readImage(dir / "sh.exr").rgb(16, 12);
     for (int c = 0; c < 3; ++c) EXPECT_GT(centre[c], 1.01f) << "channel " << c;
+}
+
+// --sh-order 6 sums bands l <= 6 instead of the 9-coefficient matrices: the sphere's centre
+// keeps the sky's irradiance (brighter than the light alone) and moves by the truncation of
+// bands 3..6, a few percent (the sky's 9-coefficient error is 4.8% mean, docs/RASTER.md).
+TEST_F(RenderCli, ShOrderChangesTheIblIrradianceByTheTruncation) {
+    const CliRun nine = render("sh2.exr", "--sky --ibl sh");
+    const CliRun higher = render("sh6.exr", "--sky --ibl sh --sh-order 6");
+    ASSERT_EQ(nine.exitCode, 0) << nine.err;
+    ASSERT_EQ(higher.exitCode, 0) << higher.err;
+    const glm::vec3 sky2 = image::readImage(dir / "sh2.exr").rgb(16, 12) - 1.0f;
+    const glm::vec3 sky6 = image::readImage(dir / "sh6.exr").rgb(16, 12) - 1.0f;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_GT(sky6[c], 0.01f) << "channel " << c;
+        const float change = std::abs(sky6[c] - sky2[c]) / sky2[c];
+        EXPECT_GT(change, 1e-3f) << "channel " << c;
+        EXPECT_LT(change, 0.1f) << "channel " << c;
+    }
+}
+
+TEST_F(RenderCli, ShOrderOutsideTheBandsIsAUsageErrorWithNoOutput) {
+    const CliRun run = render("out.exr", "--sky --ibl sh --sh-order 9");
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_THAT(run.err, testing::HasSubstr("--sh-order: Value 9 not in range 0 to 8"));
+    EXPECT_THAT(dir.files(), testing::ElementsAre("sphere.wrl"));
 }
 
 TEST_F(RenderCli, IblWithoutAnEnvironmentIsAnErrorWithNoOutput) {

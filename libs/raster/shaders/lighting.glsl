@@ -20,9 +20,11 @@ const int kShadingFlat = 0;
 const int kShadingGouraud = 1;
 const int kShadingPhong = 2;
 
+// GpuLightKind (GpuScene.h).
 const int kLightDirectional = 0;
 const int kLightPoint = 1;
 const int kLightSpot = 2;
+const int kLightHardEdgedSpot = 3;  // beamWidth >= cutOffAngle: spot is 1 inside, 0 outside
 
 struct Light {
     vec4 colourIntensity;
@@ -51,10 +53,14 @@ void addLight(Light light, int type, vec3 p, vec3 n, vec3 v, float surfaceAmbien
         if (distance > light.attenuationRadius.w) return;
         toLight = distance > 0.0 ? offset / distance : vec3(0.0, 1.0, 0.0);
         attenuationSpot = lumoAttenuationFactor(light.attenuationRadius.xyz, distance);
-        if (type == kLightSpot) {
+        if (type == kLightSpot || type == kLightHardEdgedSpot) {
             const float c = dot(-toLight, normalize(light.directionAmbient.xyz));
-            attenuationSpot *= lumoSpotFactor(acos(clamp(c, -1.0, 1.0)), light.spotAngles.x,
-                                              light.spotAngles.y);
+            // Hard edge: lumoSpotFactor is 0 where acos(c) >= cutOffAngle, i.e. where
+            // c <= cos(cutOffAngle) (acos decreases), and 1 elsewhere; no acos per pixel.
+            attenuationSpot *= type == kLightHardEdgedSpot
+                                   ? (c > light.spotAngles.z ? 1.0 : 0.0)
+                                   : lumoSpotFactor(acos(clamp(c, -1.0, 1.0)),
+                                                    light.spotAngles.x, light.spotAngles.y);
         }
     }
     const vec3 colour = light.colourIntensity.rgb;

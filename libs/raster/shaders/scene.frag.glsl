@@ -13,13 +13,28 @@
 #include "TexGenModel.glsl"
 #include "ibl.glsl"
 
+// The varyings the variant reads (scene.vert.glsl writes only these).
 in vec3 vWorldPosition;
 in vec3 vNormal;
+#if LUMO_TEXTURE_KIND != 0
 in vec2 vTexCoord;
+in vec3 vObjectPosition;
+#else
+const vec2 vTexCoord = vec2(0.0);
+const vec3 vObjectPosition = vec3(0.0);
+#endif
+#if LUMO_VERTEX_COLOURS
 in vec3 vColour;
+#else
+const vec3 vColour = vec3(1.0);
+#endif
+#if LUMO_SHADING == 1  // kShadingGouraud
 in vec3 vDiffuseWeight;
 in vec3 vSpecular;
-in vec3 vObjectPosition;
+#else
+const vec3 vDiffuseWeight = vec3(0.0);
+const vec3 vSpecular = vec3(0.0);
+#endif
 
 uniform vec3 uCameraPosition;
 uniform mat3 uCameraFromWorld;
@@ -30,7 +45,7 @@ uniform vec3 uSpecular;
 uniform vec3 uEmissive;
 uniform float uShininess;
 uniform float uTransparency;
-uniform bool uHasColours;
+const bool kVertexColours = LUMO_VERTEX_COLOURS != 0;  // the mesh has a Color node
 
 const int kTextureNone = 0;
 const int kTextureModulate = 1;
@@ -72,8 +87,8 @@ void main() {
     if (dot(n, ng) < 0.0 || kShading == kShadingFlat) n = ng;
     const vec3 reflected = reflect(-v, n);
 
-    bool coloured = uHasColours;
-    vec3 colour = uHasColours ? vColour : vec3(1.0);
+    bool coloured = kVertexColours;
+    vec3 colour = vColour;
     float alpha = 1.0;
     if (kTextureKind != kTextureKindNone) {
         vec4 s;

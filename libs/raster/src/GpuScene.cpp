@@ -1,11 +1,13 @@
 #include "lumo/raster/GpuScene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
 
 #include "RgbaTexels.h"
+#include "lumo/core/Check.h"
 #include "lumo/envmap/Environment.h"
 #include "lumo/image/Image.h"
 #include "lumo/image/ImageOps.h"
@@ -18,13 +20,13 @@ gl::Wrap wrap(bool repeat) {
     return repeat ? gl::Wrap::Repeat : gl::Wrap::ClampToEdge;
 }
 
-// Mipmapped and 16x anisotropic (where GL offers it), or bilinear from level 0.
+// Mipmapped with options.maxAnisotropy (where GL offers it), or bilinear from level 0.
 gl::SamplerDesc textureSampler(bool repeatS, bool repeatT, const GpuSceneOptions& options) {
     gl::SamplerDesc desc;
     desc.mipmaps = options.mipmaps;
     desc.wrapS = wrap(repeatS);
     desc.wrapT = wrap(repeatT);
-    desc.maxAnisotropy = options.mipmaps ? 16.0f : 1.0f;
+    desc.maxAnisotropy = options.mipmaps ? options.maxAnisotropy : 1.0f;
     return desc;
 }
 
@@ -153,13 +155,28 @@ gl::Texture uploadEnvironment(const envmap::Environment& environment) {
 
 }  // namespace
 
+GpuLightKind gpuLightKind(const scene::Light& light) {
+    switch (light.type) {
+        case scene::LightType::Directional:
+            return GpuLightKind::Directional;
+        case scene::LightType::Point:
+            return GpuLightKind::Point;
+        case scene::LightType::Spot:
+            return light.beamWidth >= light.cutOffAngle ? GpuLightKind::HardEdgedSpot
+                                                        : GpuLightKind::Spot;
+    }
+    LUMO_CHECK(false);
+    return GpuLightKind::Directional;
+}
+
 GpuLight packLight(const scene::Light& light) {
     GpuLight out;
     out.colourIntensity = glm::vec4(light.color, light.intensity);
-    out.positionType = glm::vec4(light.position, float(static_cast<int>(light.type)));
+    out.positionType = glm::vec4(light.position, float(static_cast<int>(gpuLightKind(light))));
     out.directionAmbient = glm::vec4(light.direction, light.ambientIntensity);
     out.attenuationRadius = glm::vec4(light.attenuation, light.radius);
-    out.spotAngles = glm::vec4(light.beamWidth, light.cutOffAngle, 0.0f, 0.0f);
+    out.spotAngles =
+        glm::vec4(light.beamWidth, light.cutOffAngle, std::cos(light.cutOffAngle), 0.0f);
     return out;
 }
 
@@ -169,6 +186,22 @@ GpuScene::GpuScene(const scene::RenderScene& scene, const GpuSceneOptions& optio
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)
         if (!scene.meshes[i].triangles.empty())
             meshes_[i] = uploadMesh(scene.meshes[i], "mesh " + std::to_string(i));
+    // Coarser cuts of the curved primitives' meshes (PrimitiveDetail.h). A primitive's mesh is
+    // shared only by the Shapes of one geometry node (DEF/USE), so one Shape's solid serves.
+    meshCuts_.resize(scene.meshes.size());
+    std::vector<bool> cutsDecided(scene.meshes.size(), false);
+    for (const scene::Shape& shape : scene.shapes) {
+        if (shape.mesh < 0 || shape.solid < 0) continue;
+        const auto m = std::size_t(shape.mesh);
+        if (m >= scene.meshes.size() || cutsDecided[m] || !meshes_[m]) continue;
+        cutsDecided[m] = true;
+        const scene::Solid& solid = scene.solids[std::size_t(shape.solid)];
+        if (!hasDetailCuts(solid, scene.meshes[m])) continue;
+        for (const DetailCut& cut : coarserCuts(scene.meshes[m]))
+            meshCuts_[m].push_back(
+                {cut, uploadMesh(cutPrimitive(solid, cut), "mesh " + std::to_string(m) + " cut " +
+                                                               std::to_string(cut.slices))});
+    }
     lineSets_.resize(scene.lineSets.size());
     for (std::size_t i = 0; i < scene.lineSets.size(); ++i)
         if (!scene.lineSets[i].positions.empty())
@@ -203,7 +236,7 @@ GpuScene::GpuScene(const scene::RenderScene& scene, const GpuSceneOptions& optio
     lights_ = gl::Buffer("lights", std::span<const GpuLight>(packed));
     std::vector<std::uint32_t> indices;
     const auto byType = [&](std::uint32_t a, std::uint32_t b) {
-        return scene.lights[a].type < scene.lights[b].type;
+        return gpuLightKind(scene.lights[a]) < gpuLightKind(scene.lights[b]);
     };
     for (const scene::Shape& shape : scene.shapes) {
         const std::size_t first = indices.size();

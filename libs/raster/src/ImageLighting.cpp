@@ -1,5 +1,6 @@
 #include "lumo/raster/ImageLighting.h"
 
+#include <algorithm>
 #include <bit>
 #include <span>
 #include <string>
@@ -50,7 +51,17 @@ ImageLighting::ImageLighting(const envmap::Environment& environment,
         throw Error("image-based lighting: faceSize must be a power of two >= " +
                     std::to_string(envmap::kMinChainFaceSize) + ", got " +
                     std::to_string(options.faceSize));
-    irradiance_ = envmap::irradianceMatrices(envmap::projectEnvironmentToSh(3, environment));
+    if (options.shOrder < 0 || options.shOrder >= envmap::kShMaxBands)
+        throw Error("image-based lighting: shOrder must be in [0, " +
+                    std::to_string(envmap::kShMaxBands - 1) + "], got " +
+                    std::to_string(options.shOrder));
+    // One projection for both forms; at order 2 exactly the 3 bands of the matrices.
+    const int bands = options.shOrder + 1;
+    const envmap::ShCoefficients radiance =
+        envmap::projectEnvironmentToSh(std::max(bands, 3), environment);
+    irradiance_ = envmap::irradianceMatrices(radiance);
+    irradianceSh_ = envmap::convolveClampedCosine(envmap::truncateSh(radiance, bands));
+    for (const glm::vec3& e : irradianceSh_.c) irradianceShUniform_.emplace_back(e, 0.0f);
     if (!options.specular) return;
 
     envmap::GgxOptions ggx;

@@ -38,20 +38,23 @@ bool isTransparent(const GpuScene& gpu, const scene::Shape& shape) {
 }
 
 // LUMO_LIGHT_COUNT and LUMO_LIGHTS of lighting.glsl.
-std::vector<gl::ShaderDefine> lightDefines(const std::array<int, 3>& lightsOfType) {
+std::vector<gl::ShaderDefine> lightDefines(const std::array<int, kGpuLightKinds>& lightsOfType) {
     if (lightsOfType[0] < 0) return {{"LUMO_LIGHT_COUNT", "-1"}, {"LUMO_LIGHTS", ""}};
     std::string lights;
     int count = 0;
-    for (int type = 0; type < 3; ++type)
+    for (int type = 0; type < kGpuLightKinds; ++type)
         for (int i = 0; i < lightsOfType[std::size_t(type)]; ++i, ++count)
             lights += "LUMO_LIGHT(" + std::to_string(count) + ", " + std::to_string(type) + ") ";
     return {{"LUMO_LIGHT_COUNT", std::to_string(count)}, {"LUMO_LIGHTS", lights}};
 }
 
-std::array<int, 3> shapeLightTypes(const GpuScene& gpu, std::size_t shape) {
+std::array<int, kGpuLightKinds> shapeLightTypes(const GpuScene& gpu, std::size_t shape) {
     const std::span<const GpuLight> lights = gpu.shapeLights(shape);
-    if (lights.size() > std::size_t(Renderer::kMaxUnrolledLights)) return {-1, -1, -1};
-    std::array<int, 3> counts{};
+    std::array<int, kGpuLightKinds> counts{};
+    if (lights.size() > std::size_t(Renderer::kMaxUnrolledLights)) {
+        counts.fill(-1);
+        return counts;
+    }
     for (const GpuLight& light : lights) ++counts[std::size_t(light.positionType.w + 0.5f)];
     return counts;
 }
@@ -67,7 +70,9 @@ std::vector<gl::ShaderDefine> sceneDefines(const Renderer::SceneVariant& v) {
          define("LUMO_SPECULAR_MODEL", static_cast<int>(v.specular)),
          define("LUMO_IBL", static_cast<int>(v.ibl)), define("LUMO_TEXTURE_KIND", v.textureKind),
          define("LUMO_TEXGEN", v.texGen), define("LUMO_LIT", v.lit ? 1 : 0),
-         define("LUMO_SPECULAR", v.specularColour ? 1 : 0), define("LUMO_FOG", v.fog ? 1 : 0)});
+         define("LUMO_SPECULAR", v.specularColour ? 1 : 0), define("LUMO_FOG", v.fog ? 1 : 0),
+         define("LUMO_VERTEX_COLOURS", v.vertexColours ? 1 : 0),
+         define("LUMO_SH_ORDER", v.shOrder)});
     return defines;
 }
 
@@ -86,17 +91,46 @@ glm::vec3 storedColour(glm::vec3 colour, gl::TextureFormat format) {
     return colour;
 }
 
-DrawnRegion regionDrawn(const GpuScene& gpu, const ViewSetup& view, gl::TextureFormat format) {
+// Each shape's mesh this frame: the builder's, or the coarsest cut within the tolerance
+// (PrimitiveDetail.h); null for line sets and shapes without a mesh.
+std::vector<const GpuMesh*> meshesToDraw(const GpuScene& gpu, const ViewSetup& view,
+                                         float tolerancePixels) {
+    const scene::RenderScene& scene = gpu.scene();
+    std::vector<const GpuMesh*> out(scene.shapes.size(), nullptr);
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const scene::Shape& shape = scene.shapes[i];
+        if (shape.lines >= 0 || shape.mesh < 0 || !gpu.meshes()[std::size_t(shape.mesh)]) continue;
+        const GpuMesh& base = *gpu.meshes()[std::size_t(shape.mesh)];
+        out[i] = &base;
+        const std::span<const GpuMeshCut> cuts = gpu.meshCuts(std::size_t(shape.mesh));
+        // A textured primitive keeps its mesh: a coarser cut moves the texture under the pixels
+        // by up to the tolerance, which a detailed texture shows (kings_head.wrl's crown).
+        if (cuts.empty() || !(tolerancePixels > 0.0f) || shape.texture >= 0) continue;
+        std::vector<DetailCut> levels;
+        for (const GpuMeshCut& c : cuts) levels.push_back(c.cut);
+        const float radius = scene.solids[std::size_t(shape.solid)].radius;
+        const int chosen = chooseCut(
+            levels, projectedRadiusPixels(view, shape.worldFromObject, base.objectBounds, radius),
+            tolerancePixels);
+        if (chosen >= 0) out[i] = &cuts[std::size_t(chosen)].mesh;
+    }
+    return out;
+}
+
+DrawnRegion regionDrawn(const GpuScene& gpu, const ViewSetup& view, gl::TextureFormat format,
+                        std::span<const GpuMesh* const> shapeMeshes) {
     ScreenCoverage coverage(view.width, view.height);
     DrawnRegion region;
     if (const std::optional<glm::vec3> colour = BackgroundPass::uniformColour(gpu)) {
         region.background = storedColour(*colour, format);
-        for (const scene::Shape& shape : gpu.scene().shapes) {
+        const std::vector<scene::Shape>& shapes = gpu.scene().shapes;
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            const scene::Shape& shape = shapes[i];
             const Bounds* bounds = nullptr;
             if (shape.lines >= 0 && gpu.lineSets()[std::size_t(shape.lines)])
                 bounds = &gpu.lineSets()[std::size_t(shape.lines)]->objectBounds;
-            else if (shape.lines < 0 && shape.mesh >= 0 && gpu.meshes()[std::size_t(shape.mesh)])
-                bounds = &gpu.meshes()[std::size_t(shape.mesh)]->objectBounds;
+            else if (shapeMeshes[i])
+                bounds = &shapeMeshes[i]->objectBounds;
             if (bounds) coverage.add(view.clipFromWorld * shape.worldFromObject, *bounds);
         }
     } else {
@@ -137,10 +171,13 @@ const gl::Program& Renderer::sceneProgram(const SceneVariant& variant, const Fra
     p.setUniform("uFogColour", fog.color);
     p.setUniform("uFogExponential", fog.type == scene::FogType::Exponential ? 1 : 0);
     p.setUniform("uFogRange", fog.visibilityRange);
-    if (imageLighting_) {
+    if (imageLighting_ && variant.shOrder == 2) {
         for (int c = 0; c < 3; ++c)
             p.setUniform("uIrradianceMatrices[" + std::to_string(c) + "]",
                          imageLighting_->irradianceMatrices()[std::size_t(c)]);
+    } else if (imageLighting_) {
+        p.setUniform("uIrradianceSh",
+                     std::span<const glm::vec4>(imageLighting_->irradianceShUniform()));
     }
     if (specularImageLighting())
         p.setUniform("uPrefilteredMaxLevel", float(imageLighting_->prefilteredLevels() - 1));
@@ -200,7 +237,9 @@ const gl::Texture& Renderer::render(gl::StateCache& cache, const GpuScene& gpu,
             opaque.push_back(i);
         }
     }
-    drawn_ = regionDrawn(gpu, view, settings.hdrFormat);
+    shapeMeshes_ = meshesToDraw(gpu, view, settings.detailTolerancePixels);
+    trianglesDrawn_ = 0;
+    drawn_ = regionDrawn(gpu, view, settings.hdrFormat, shapeMeshes_);
     std::stable_sort(transparent.begin(), transparent.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     {
@@ -257,8 +296,9 @@ void Renderer::drawShape(gl::StateCache& cache, const FrameContext& frame, std::
                   .count = points ? lines->vertexCount : lines->indexCount});
         return;
     }
-    const auto& mesh = gpu.meshes()[std::size_t(shape.mesh)];
+    const GpuMesh* mesh = shapeMeshes_[shapeIndex];
     if (!mesh) return;
+    trianglesDrawn_ += std::size_t(mesh->indexCount / 3);
     const GpuTexture* texture = shapeTexture(gpu, shape);
     const SceneVariant variant{
         .shading = frame.settings.shading,
@@ -271,7 +311,12 @@ void Renderer::drawShape(gl::StateCache& cache, const FrameContext& frame, std::
         .specularColour =
             material.lit && glm::any(glm::greaterThan(material.specularColor, glm::vec3(0.0f))),
         .fog = scene.fog.visibilityRange > 0.0f,
-        .lightsOfType = material.lit ? shapeLightTypes(gpu, shapeIndex) : std::array<int, 3>{}};
+        .vertexColours = mesh->hasColours,
+        .lightsOfType =
+            material.lit ? shapeLightTypes(gpu, shapeIndex) : std::array<int, kGpuLightKinds>{},
+        .shOrder = imageLighting_ && frame.settings.ibl != ImageBasedLighting::Off
+                       ? imageLighting_->shOrder()
+                       : 2};
     const gl::Program& p = sceneProgram(variant, frame);
     p.setUniform("uWorldFromObject", shape.worldFromObject);
     p.setUniform("uNormalFromObject",
@@ -282,7 +327,6 @@ void Renderer::drawShape(gl::StateCache& cache, const FrameContext& frame, std::
     p.setUniform("uEmissive", material.emissiveColor);
     p.setUniform("uShininess", material.shininess);
     p.setUniform("uTransparency", material.transparency);
-    p.setUniform("uHasColours", mesh->hasColours ? 1 : 0);
     static_assert(sizeof(GpuLight) == 5 * sizeof(glm::vec4));
     const std::span<const GpuLight> lights = gpu.shapeLights(shapeIndex);
     if (variant.lightsOfType[0] >= 0) {

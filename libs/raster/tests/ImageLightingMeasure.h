@@ -2,10 +2,12 @@
 // a white Lambertian unit sphere lit by an environment alone (no VRML lights: headlight FALSE),
 // drawn by the rasteriser with the SH irradiance (ibl.glsl) and measured three ways over the
 // pixels outside the one-pixel silhouette band:
-//  - GL against the CPU evaluation of the same three matrices M at the same normals (the ray
-//    tracer's shading-normal AOV of the same tessellated sphere): the implementation;
+//  - GL against the CPU evaluation of the same SH irradiance at the same normals (the ray
+//    tracer's shading-normal AOV of the same tessellated sphere): the three matrices M at SH
+//    order 2, envmap::evalSh of the coefficients E_lm at other orders; the implementation;
 //  - the CPU SH against the brute-force cosine integral (envmap::IrradianceReference) at those
-//    normals: the band-2 truncation, which no implementation of 9 coefficients can remove;
+//    normals: the truncation at band l = order, which no implementation of (order + 1)^2
+//    coefficients can remove;
 //  - GL against lumo's path tracer (direct light only, maxBounces 0; a convex sphere occludes
 //    nothing of its own hemisphere): the Must-show of issue 6. Two path renders with different
 //    seeds give the path tracer's own noise on the same metric (pathVsPath, one render against
@@ -20,6 +22,8 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "RasterTestSupport.h"
@@ -43,6 +47,7 @@ inline scene::RenderScene sphereUnderEnvironment(
 }
 
 struct SphereIrradianceErrors {
+    int shOrder = 2;               // ImageLightingOptions::shOrder
     int pixels = 0;                // sphere pixels compared
     double glVsCpuSh = 0;          // mean relative
     double glVsCpuShMax = 0;       // max relative
@@ -114,47 +119,70 @@ protected:
         return trace::render(embree, options);
     }
 
-    // The three measurements for `environment`; pathSamples = 0 skips the path tracer.
-    SphereIrradianceErrors measureSphereIrradiance(
+    // The three measurements for `environment` at each SH order of `orders`, against one
+    // brute-force and one path reference; pathSamples = 0 skips the path tracer.
+    std::vector<SphereIrradianceErrors> measureSphereIrradianceOrders(
         const std::string& name, std::shared_ptr<const envmap::Environment> environment,
-        int pathSamples) {
+        int pathSamples, const std::vector<int>& orders) {
         const scene::RenderScene scene =
             sphereUnderEnvironment("diffuseColor 1 1 1 ambientIntensity 0", environment);
-        // The specular chain is not read here (--ibl sh): none is built.
-        const ImageLighting lighting(*environment, {.specular = false});
-        const std::vector<glm::vec3> gl = renderShSphere(scene, lighting);
+        std::vector<glm::vec3> exact, path;
+        double pathVsPath = -1, pathVsBruteForce = -1;
+        std::vector<SphereIrradianceErrors> out;
+        for (const int order : orders) {
+            // The specular chain is not read here (--ibl sh): none is built.
+            const ImageLighting lighting(*environment, {.specular = false, .shOrder = order});
+            const std::vector<glm::vec3> gl = renderShSphere(scene, lighting);
+            if (exact.empty()) {  // the sphere's pixels are the same at every order
+                const envmap::IrradianceReference reference(
+                    environment->texelCount(), envmap::environmentSamples(*environment));
+                for (const glm::vec3& e : reference.irradiance(normals_))
+                    exact.push_back(e / float(std::numbers::pi));
+                if (pathSamples > 0) {
+                    const std::vector<glm::vec3> first =
+                        spherePixels(tracePath(scene, pathSamples, 1));
+                    const std::vector<glm::vec3> second =
+                        spherePixels(tracePath(scene, pathSamples, 2));
+                    for (std::size_t i = 0; i < first.size(); ++i)  // both renders: 2 x spp
+                        path.push_back(0.5f * (first[i] + second[i]));
+                    pathVsPath = relativeErrors(second, first).first;
+                    pathVsBruteForce = relativeErrors(path, exact).first;
+                }
+            }
+            std::vector<glm::vec3> cpuSh;
+            for (const glm::vec3& n : normals_) {
+                const glm::vec3 e =
+                    order == 2 ? envmap::evalIrradianceMatrices(lighting.irradianceMatrices(), n)
+                               : envmap::evalSh(lighting.irradianceSh(), n);
+                cpuSh.push_back(glm::max(e, glm::vec3(0.0f)) / float(std::numbers::pi));
+            }
 
-        std::vector<glm::vec3> cpuSh, exact;
-        const envmap::IrradianceReference reference(environment->texelCount(),
-                                                    envmap::environmentSamples(*environment));
-        for (const glm::vec3& e : reference.irradiance(normals_))
-            exact.push_back(e / float(std::numbers::pi));
-        for (const glm::vec3& n : normals_)
-            cpuSh.push_back(
-                glm::max(envmap::evalIrradianceMatrices(lighting.irradianceMatrices(), n),
-                         glm::vec3(0.0f)) /
-                float(std::numbers::pi));
-
-        SphereIrradianceErrors e;
-        e.pixels = int(sphere_.size());
-        std::tie(e.glVsCpuSh, e.glVsCpuShMax) = relativeErrors(gl, cpuSh);
-        e.shVsBruteForce = relativeErrors(cpuSh, exact).first;
-        if (pathSamples > 0) {
-            const std::vector<glm::vec3> first = spherePixels(tracePath(scene, pathSamples, 1));
-            const std::vector<glm::vec3> second = spherePixels(tracePath(scene, pathSamples, 2));
-            std::vector<glm::vec3> path;  // the reference: both renders, 2 x pathSamples spp
-            for (std::size_t i = 0; i < first.size(); ++i)
-                path.push_back(0.5f * (first[i] + second[i]));
-            e.glVsPath = relativeErrors(gl, path).first;
-            e.pathVsPath = relativeErrors(second, first).first;
-            e.pathVsBruteForce = relativeErrors(path, exact).first;
+            SphereIrradianceErrors e;
+            e.shOrder = order;
+            e.pixels = int(sphere_.size());
+            std::tie(e.glVsCpuSh, e.glVsCpuShMax) = relativeErrors(gl, cpuSh);
+            e.shVsBruteForce = relativeErrors(cpuSh, exact).first;
+            if (pathSamples > 0) {
+                e.glVsPath = relativeErrors(gl, path).first;
+                e.pathVsPath = pathVsPath;
+                e.pathVsBruteForce = pathVsBruteForce;
+            }
+            std::printf(
+                "ibl %-26s l <= %d, %d px: GL vs CPU SH mean %.2e max %.2e | CPU SH vs brute "
+                "force %.4f | GL vs path %.4f (path vs path %.4f, path vs brute force %.4f, 2 x "
+                "%d spp)\n",
+                name.c_str(), order, e.pixels, e.glVsCpuSh, e.glVsCpuShMax, e.shVsBruteForce,
+                e.glVsPath, e.pathVsPath, e.pathVsBruteForce, pathSamples);
+            out.push_back(e);
         }
-        std::printf(
-            "ibl %-26s %d px: GL vs CPU SH mean %.2e max %.2e | CPU SH vs brute force %.4f | "
-            "GL vs path %.4f (path vs path %.4f, path vs brute force %.4f, 2 x %d spp)\n",
-            name.c_str(), e.pixels, e.glVsCpuSh, e.glVsCpuShMax, e.shVsBruteForce, e.glVsPath,
-            e.pathVsPath, e.pathVsBruteForce, pathSamples);
-        return e;
+        return out;
+    }
+
+    SphereIrradianceErrors measureSphereIrradiance(
+        const std::string& name, std::shared_ptr<const envmap::Environment> environment,
+        int pathSamples, int shOrder = 2) {
+        return measureSphereIrradianceOrders(name, std::move(environment), pathSamples, {shOrder})
+            .front();
     }
 
     std::vector<glm::vec3> normals_;   // unit shading normals of the sphere pixels

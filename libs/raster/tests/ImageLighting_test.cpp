@@ -3,19 +3,23 @@
 //  - the GL SH irradiance of a white sphere equals the CPU evaluation of the same 9
 //    coefficients at the same normals (1e-3, RGBA32F target);
 //  - against the path tracer's direct light from the same environment (the Must-show of issue 6)
-//    and, for the record, the SH truncation against the brute-force cosine integral;
+//    and, for the record, the SH truncation against the brute-force cosine integral; with 9
+//    coefficients (off by the truncation) and with bands l <= 6 (ImageLightingOptions::shOrder,
+//    within 3%);
 //  - the split-sum specular of a shiny sphere equals the CPU split sum (envmap::ggxPrefilter at
 //    the exact roughness, envmap::dfgSampled) at each pixel's normal and view direction.
 // docs/RASTER.md ("Image-based lighting") holds the numbers these tests print.
 #include "lumo/raster/ImageLighting.h"
 
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "ImageLightingMeasure.h"
 #include "lumo/core/Error.h"
 #include "lumo/envmap/Convolution.h"
+#include "lumo/envmap/EnvironmentSh.h"
 #include "lumo/envmap/SkyMap.h"
 
 namespace lumo::raster {
@@ -49,6 +53,22 @@ TEST_F(ImageLightingTest, ShIrradianceOfAWhiteSphereMatchesThePathTracer) {
     EXPECT_LE(e.pathVsBruteForce, 0.01);
     EXPECT_NEAR(e.glVsPath, e.shVsBruteForce, 0.01);
     EXPECT_LE(e.glVsPath, 0.055);
+}
+
+// Bands l <= 6 (ImageLightingOptions::shOrder 6, 49 coefficients summed by shBasis.glsl) follow
+// the sun's lobe where 9 coefficients cannot: GL equals the CPU evaluation of the same
+// coefficients, the gap to the path tracer is the truncation at l = 6 plus the reference's
+// noise, and it is within the issue's 3%. Bands l <= 4 are printed for the record.
+TEST_F(ImageLightingTest, ShIrradianceUpToBand6IsWithin3PercentOfThePathTracer) {
+    for (const test::SphereIrradianceErrors& e :
+         measureSphereIrradianceOrders("preetham sky", preethamSky(), 256, {4, 6})) {
+        SCOPED_TRACE("order " + std::to_string(e.shOrder));
+        EXPECT_LE(e.glVsCpuShMax, 1e-3);
+        EXPECT_NEAR(e.glVsPath, e.shVsBruteForce, 0.01);
+        if (e.shOrder == 6) {
+            EXPECT_LE(e.glVsPath, 0.03);
+        }
+    }
 }
 
 // A sphere of specularColor 1, diffuseColor 0, shininess 1 (roughness r = 0.352 by ibl.glsl's
@@ -135,6 +155,34 @@ TEST(ImageLighting, RejectsAChainFaceSizeThatIsNotAPowerOfTwo) {
     } catch (const Error& e) {
         EXPECT_STREQ(e.what(),
                      "image-based lighting: faceSize must be a power of two >= 16, got 48");
+    }
+}
+
+TEST(ImageLighting, RejectsAnShOrderOutsideTheStoredBands) {
+    const envmap::Environment environment(image::Image(8, 4, 3));
+    for (const int order : {-1, 9}) {
+        try {
+            ImageLighting lighting(environment, {.specular = false, .shOrder = order});
+            FAIL() << "no error for " << order;
+        } catch (const Error& e) {
+            EXPECT_EQ(
+                std::string(e.what()),
+                "image-based lighting: shOrder must be in [0, 8], got " + std::to_string(order));
+        }
+    }
+}
+
+TEST(ImageLighting, CoefficientsOfAnOrderAreTheConvolvedProjection) {
+    const envmap::Environment sky(envmap::defaultSkyLatLong(64));
+    const ImageLighting lighting(sky, {.specular = false, .shOrder = 5});
+    EXPECT_EQ(lighting.shOrder(), 5);
+    const envmap::ShCoefficients expected =
+        envmap::convolveClampedCosine(envmap::projectEnvironmentToSh(6, sky));
+    ASSERT_EQ(lighting.irradianceSh().bands, 6);
+    ASSERT_EQ(lighting.irradianceShUniform().size(), 36u);
+    for (std::size_t i = 0; i < 36; ++i) {
+        EXPECT_EQ(lighting.irradianceSh().c[i], expected.c[i]) << i;
+        EXPECT_EQ(lighting.irradianceShUniform()[i], glm::vec4(expected.c[i], 0.0f)) << i;
     }
 }
 

@@ -71,8 +71,9 @@ std::vector<unsigned char> RasterTest::silhouetteBand(const scene::RenderScene& 
 }
 
 double RasterTest::traceRelativeMse(const scene::RenderScene& scene, const std::string& name,
-                                    int width, int height) {
-    const image::Image gl = renderRaster(scene, width, height, {}, {.mipmaps = false});
+                                    int width, int height, float detailTolerancePixels) {
+    const image::Image gl = renderRaster(
+        scene, width, height, {.detailTolerancePixels = detailTolerancePixels}, {.mipmaps = false});
     const std::vector<unsigned char> band = silhouetteBand(scene, width, height);
     const image::Image rt = renderTrace(scene, width, height);
     const double mse = relativeMse(gl, rt, band);

@@ -41,9 +41,11 @@ protected:
     // Phong raster (textures without mipmaps, as the ray tracer samples them) against
     // renderTrace, relativeMse outside silhouetteBand; prints the value
     // ("relative MSE <name> <value>", the numbers of docs/RASTER.md) and, where
-    // $LUMO_RASTER_LOOK names a folder, writes <name>-gl.png and <name>-rt.png there.
+    // $LUMO_RASTER_LOOK names a folder, writes <name>-gl.png and <name>-rt.png there. The
+    // raster draws the builder's meshes as the ray tracer's --tessellate mode traces them,
+    // unless detailTolerancePixels > 0 (FrameSettings: coarser cuts of small primitives).
     double traceRelativeMse(const scene::RenderScene& scene, const std::string& name, int width,
-                            int height);
+                            int height, float detailTolerancePixels = 0.0f);
 
     std::optional<Renderer> renderer_;
 

@@ -85,6 +85,23 @@ TEST_F(RasterCorpus, PhongMatchesTheRayTracer) {
     }
 }
 
+// The same comparison with the curved primitives drawn by their screen-adaptive cuts
+// (FrameSettings::detailTolerancePixels at its default, as `lumo render` and the window draw):
+// against the ray tracer's builder meshes, still within the 1%.
+TEST_F(RasterCorpus, PhongWithScreenAdaptiveDetailMatchesTheRayTracer) {
+    LUMO_REQUIRE_CORPUS();
+    const float tolerance = FrameSettings{}.detailTolerancePixels;
+    ASSERT_GT(tolerance, 0.0f);
+    for (const char* relative : kComparedScenes) {
+        SCOPED_TRACE(relative);
+        const scene::RenderScene scene =
+            test::sceneFromFile((lumo::test::corpusDir() / "vrml" / relative).string());
+        EXPECT_LE(traceRelativeMse(scene, fs::path(relative).stem().string() + "-detail", 96, 72,
+                                   tolerance),
+                  0.01);
+    }
+}
+
 // The SH irradiance of a white sphere under three corpus probes, measured three ways
 // (ImageLightingMeasure.h; the table of docs/RASTER.md). GL equals the CPU evaluation of its 9
 // coefficients; the path tracer equals the brute-force cosine integral to its noise; and GL is
@@ -103,6 +120,24 @@ protected:
         EXPECT_NEAR(e.glVsPath, e.shVsBruteForce, e.pathVsPath);
         EXPECT_LE(e.glVsPath, glVsPathBound);
     }
+
+    // Bands l <= 4 and l <= 6 (ImageLightingOptions::shOrder, the series of shBasis.glsl)
+    // against one path reference: GL equals the CPU evaluation of its coefficients, GL is off
+    // the path tracer by the truncation at that order plus the reference's noise, and at l <= 6
+    // within the 3%.
+    void checkProbeHigherOrders(const char* file) {
+        const auto environment = std::make_shared<const envmap::Environment>(
+            image::readImage(lumo::test::corpusDir() / "hdr" / file));
+        for (const test::SphereIrradianceErrors& e :
+             measureSphereIrradianceOrders(file, environment, 256, {4, 6})) {
+            SCOPED_TRACE("order " + std::to_string(e.shOrder));
+            EXPECT_LE(e.glVsCpuShMax, 1e-3);
+            EXPECT_NEAR(e.glVsPath, e.shVsBruteForce, e.pathVsPath);
+            if (e.shOrder == 6) {
+                EXPECT_LE(e.glVsPath, 0.03);
+            }
+        }
+    }
 };
 
 TEST_F(ImageLightingCorpus, UffiziShIrradianceIsWithin3PercentOfThePathTracer) {
@@ -118,6 +153,21 @@ TEST_F(ImageLightingCorpus, GraceShIrradianceIsOffThePathTracerByTheTruncation) 
 TEST_F(ImageLightingCorpus, StageShIrradianceIsOffThePathTracerByTheTruncation) {
     LUMO_REQUIRE_CORPUS();
     checkProbe("StageEnvLatLong.exr", 0.055);  // measured 0.043
+}
+
+TEST_F(ImageLightingCorpus, UffiziShIrradianceUpToBand6IsWithin3PercentOfThePathTracer) {
+    LUMO_REQUIRE_CORPUS();
+    checkProbeHigherOrders("uffizi_latlong_256x128.hdr");
+}
+
+TEST_F(ImageLightingCorpus, GraceShIrradianceUpToBand6IsWithin3PercentOfThePathTracer) {
+    LUMO_REQUIRE_CORPUS();
+    checkProbeHigherOrders("grace_latlong_512x256.hdr");
+}
+
+TEST_F(ImageLightingCorpus, StageShIrradianceUpToBand6IsWithin3PercentOfThePathTracer) {
+    LUMO_REQUIRE_CORPUS();
+    checkProbeHigherOrders("StageEnvLatLong.exr");
 }
 
 }  // namespace

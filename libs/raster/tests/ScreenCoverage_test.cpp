@@ -38,14 +38,17 @@ Bounds box(glm::vec3 lower, glm::vec3 upper) {
 
 TEST(ScreenCoverage, MarksTheTilesOfAProjectedBoxAndMergesThemIntoRectangles) {
     // Orthographic clip space = the box's own x, y: a box from NDC (-0.5, -0.5) to (0, 0) on a
-    // 256 x 128 frame spans pixels [64, 128) x [32, 64), widened by one pixel: tiles 1..4 in x
-    // (63 / 32 = 1, 128 / 32 = 4), rows 0..2 in y (31 / 32 = 0, 64 / 32 = 2).
+    // 256 x 128 frame spans pixels [64, 128) x [32, 64), widened by one pixel to [63, 129) x
+    // [31, 65): the tiles from 63 / kTile to 128 / kTile in x, 31 / kTile to 64 / kTile in y.
+    static_assert(kTile < 31, "the widened edges 63 and 31 must fall in the tile before");
     ScreenCoverage coverage(256, 128);
     coverage.add(glm::mat4(1.0f), box({-0.5f, -0.5f, 0.0f}, {0.0f, 0.0f, 0.5f}));
     const std::vector<gl::Rect> rects = coverage.rects();
     ASSERT_EQ(rects.size(), 1u);  // one run per row, equal in every row: one rectangle
-    EXPECT_EQ(rects[0], (gl::Rect{1 * kTile, 0, 4 * kTile, 3 * kTile}));
-    EXPECT_EQ(coverage.coveredPixels(), 4LL * kTile * 3 * kTile);
+    const int x0 = 63 / kTile * kTile, x1 = (128 / kTile + 1) * kTile;
+    const int y0 = 31 / kTile * kTile, y1 = (64 / kTile + 1) * kTile;
+    EXPECT_EQ(rects[0], (gl::Rect{x0, y0, x1 - x0, y1 - y0}));
+    EXPECT_EQ(coverage.coveredPixels(), (long long)(x1 - x0) * (y1 - y0));
 }
 
 TEST(ScreenCoverage, RectanglesNeverOverlapAndHoldEveryMarkedPixel) {

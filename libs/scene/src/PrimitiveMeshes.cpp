@@ -118,6 +118,8 @@ TriangleMesh sphereMesh(float radius, const TessellationQuality& quality) {
     LUMO_CHECK_GE(slices, 3);
     LUMO_CHECK_GE(stacks, 2);
     TriangleMesh mesh;
+    mesh.slices = slices;
+    mesh.stacks = stacks;
     // Rows 1 .. stacks-1 are rings of slices + 1 vertices (the seam is doubled for s = 0 and 1);
     // each pole is one vertex per slice, with s at the middle of its slice.
     const auto ring = [&](int row) { return static_cast<float>(row) / static_cast<float>(stacks); };
@@ -161,6 +163,7 @@ TriangleMesh cylinderMesh(float radius, float height, bool side, bool top, bool 
     LUMO_CHECK_GE(slices, 3);
     const float half = 0.5f * height;
     TriangleMesh mesh;
+    mesh.slices = slices;
     if (side) {
         const std::uint32_t first = vertexCount(mesh);
         for (int row = 0; row < 2; ++row) {
@@ -185,6 +188,7 @@ TriangleMesh coneMesh(float bottomRadius, float height, bool side, bool bottom,
     LUMO_CHECK_GE(slices, 3);
     const float half = 0.5f * height;
     TriangleMesh mesh;
+    mesh.slices = slices;
     if (side) {
         // The side's normal leans up by the half-angle: (height * radial + bottomRadius * Y),
         // normalised. Each apex vertex takes the normal of the middle of its slice.

@@ -324,10 +324,11 @@ std::optional<PartCrossing> PlacedSolid::nearest(const Ray& worldRay, double tMi
     return firstCrossing(*i, tMin, tMax, parts);
 }
 
-PlacedSolid::Surface PlacedSolid::surfaceAt(const Ray& worldRay, PartCrossing crossing) const {
+PlacedSolid::Surface PlacedSolid::surfaceAt(const Ray& worldRay, PartCrossing crossing,
+                                            bool texCoord) const {
     const glm::dvec3 p = transformRay(solidFromWorld, worldRay).at(crossing.t);
     return {glm::normalize(worldNormalFromSolid * solid.normal(p, crossing.part)),
-            solid.texCoord(p, crossing.part)};
+            texCoord ? solid.texCoord(p, crossing.part) : glm::dvec2(0.0)};
 }
 
 glm::dvec2 analyticTexCoord(AnalyticKind kind, glm::dvec3 p, SurfacePart part, glm::dvec3 extent) {

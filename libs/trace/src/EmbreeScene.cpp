@@ -1,8 +1,11 @@
 #include "lumo/trace/EmbreeScene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <embree3/rtcore.h>
@@ -23,19 +26,35 @@ struct EmbreeScene::AnalyticGeometry {
     glm::dmat3 worldNormalFromObject{1.0};
 };
 
+// The exact crossing of one ray's closest analytic hit so far, so the callbacks hand back more
+// than Ng and (u, v). A leaf solid leaves its t and part only (leafGeometry set): the normal and
+// texture coordinates of the one hit kept are worked out after the traversal. A CSG solid leaves
+// its whole crossing (leafGeometry null).
+struct EmbreeScene::AnalyticHit {
+    double t = 0;
+    const AnalyticGeometry* leafGeometry = nullptr;
+    PartCrossing leaf;
+    CsgCrossing crossing;  // world-space normal
+};
+
+// One ray's closest hit as Embree left it (a lane of a packet or a single ray), with the float
+// ray Embree traced: the analytic callbacks solved that ray, so the surface is found on it too.
+struct EmbreeScene::EmbreeHit {
+    Ray floatRay;
+    float tfar = 0;
+    unsigned geomId = RTC_INVALID_GEOMETRY_ID, primId = 0, instId = RTC_INVALID_GEOMETRY_ID;
+    float u = 0, v = 0;
+};
+
 namespace {
 
-// Embree's intersect context extended with the exact crossing of the closest analytic hit, so
-// the callbacks hand back more than Ng and (u, v) (the layout trick of Embree's tutorials:
-// RTCIntersectContext first). A leaf solid leaves its t and part only (leafGeometry set): the
-// normal and texture coordinates of the one hit kept are worked out after the traversal. A CSG
-// solid leaves its whole crossing (leafGeometry null).
+// Embree's intersect context extended with one AnalyticHit per ray of the query (the layout
+// trick of Embree's tutorials: RTCIntersectContext first): a callback finds a ray's state by
+// the ray's id, its lane in the query (0 for rtcIntersect1).
 struct QueryContext {
     RTCIntersectContext rtc;
-    CsgCrossing crossing;  // world-space normal
-    double t = 0;
-    const EmbreeScene::AnalyticGeometry* leafGeometry = nullptr;
-    PartCrossing leaf;
+    EmbreeScene::AnalyticHit* lanes = nullptr;
+    unsigned laneCount = 0;
 };
 
 [[noreturn]] void throwEmbree(RTCDevice device, const std::string& what) {
@@ -47,8 +66,10 @@ void checkDevice(RTCDevice device, const char* what) {
     if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throwEmbree(device, what);
 }
 
-Ray worldRay(const RTCRay& r) {
-    return Ray{{r.org_x, r.org_y, r.org_z}, {r.dir_x, r.dir_y, r.dir_z}};
+// Lane i of an N-ray packet as a lumo ray (N = 1: an RTCRay).
+Ray laneRay(RTCRayN* r, unsigned n, unsigned i) {
+    return Ray{{RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
+               {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)}};
 }
 
 void analyticBounds(const RTCBoundsFunctionArguments* args) {
@@ -64,69 +85,93 @@ void analyticBounds(const RTCBoundsFunctionArguments* args) {
     args->bounds_o->upper_z = std::nextafter(static_cast<float>(box.max.z), kInf);
 }
 
-Ray objectRay(const EmbreeScene::AnalyticGeometry& g, const RTCRay& r) {
-    return transformRay(g.objectFromWorld, worldRay(r));
-}
-
 const EmbreeScene::AnalyticGeometry& geometryOf(const void* userPtr) {
     return *static_cast<const EmbreeScene::AnalyticGeometry*>(userPtr);
 }
 
-// Records an analytic hit at t (object frame = world frame in units of t) as the closest so far.
-void acceptHit(const RTCIntersectFunctionNArguments* args, RTCRayHit& rayHit, double t) {
-    rayHit.ray.tfar = static_cast<float>(t);
-    rayHit.hit.primID = args->primID;
-    rayHit.hit.geomID = args->geomID;
-    rayHit.hit.instID[0] = args->context->instID[0];
-    reinterpret_cast<QueryContext*>(args->context)->t = t;
+// Calls f(std::integral_constant<unsigned, N>{}) for the N of an Embree callback (1, 4, 8 or
+// 16), so that the lane loops below index the packet's fields with constants.
+template <typename F>
+void withPacketWidth(unsigned n, F&& f) {
+    switch (n) {
+        case 1:
+            return f(std::integral_constant<unsigned, 1>{});
+        case 4:
+            return f(std::integral_constant<unsigned, 4>{});
+        case 8:
+            return f(std::integral_constant<unsigned, 8>{});
+        default:
+            LUMO_CHECK_EQ(n, 16u);
+            return f(std::integral_constant<unsigned, 16>{});
+    }
 }
 
-// Intersect callback of a Shape whose solid is a leaf (no CSG): the nearest crossing's t and
-// part only, no interval lists, normals or texture coordinates per candidate.
-void leafIntersect(const RTCIntersectFunctionNArguments* args) {
-    LUMO_CHECK_EQ(args->N, 1u);  // only rtcIntersect1 is used
-    if (!args->valid[0]) return;
-    const EmbreeScene::AnalyticGeometry& g = geometryOf(args->geometryUserPtr);
-    auto* rayHit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    const std::optional<PartCrossing> c =
-        g.leaf->nearest(worldRay(rayHit->ray), rayHit->ray.tnear, rayHit->ray.tfar);
-    if (!c) return;
+// The nearest crossing of ray r with the user geometry in tMin < t < tMax, if any: a leaf's t
+// and part only (no interval lists, normals or texture coordinates per candidate), or a CSG
+// solid's whole crossing with its normal in world space. Null out: whether there is one.
+template <bool Leaf>
+bool crossing(const EmbreeScene::AnalyticGeometry& g, const Ray& r, double tMin, double tMax,
+              EmbreeScene::AnalyticHit* out) {
+    if constexpr (Leaf) {
+        const std::optional<PartCrossing> c = g.leaf->nearest(r, tMin, tMax);
+        if (!c || !out) return c.has_value();
+        out->t = c->t;
+        out->leafGeometry = &g;
+        out->leaf = *c;
+    } else {
+        std::optional<CsgCrossing> c =
+            g.solid->firstCrossing(transformRay(g.objectFromWorld, r), tMin, tMax);
+        if (!c || !out) return c.has_value();
+        c->surface.normal = glm::normalize(g.worldNormalFromObject * c->surface.normal);
+        out->t = c->surface.t;
+        out->leafGeometry = nullptr;
+        out->crossing = *c;
+    }
+    return true;
+}
+
+// Intersect callback (Leaf: the geometry's solid is a leaf): each valid lane's nearest crossing
+// (object frame = world frame in units of t) becomes its closest hit so far.
+template <bool Leaf>
+void analyticIntersect(const RTCIntersectFunctionNArguments* args) {
     auto* context = reinterpret_cast<QueryContext*>(args->context);
-    context->leafGeometry = &g;
-    context->leaf = *c;
-    acceptHit(args, *rayHit, c->t);
-}
-
-void csgIntersect(const RTCIntersectFunctionNArguments* args) {
-    LUMO_CHECK_EQ(args->N, 1u);
-    if (!args->valid[0]) return;
     const EmbreeScene::AnalyticGeometry& g = geometryOf(args->geometryUserPtr);
-    auto* rayHit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    std::optional<CsgCrossing> c =
-        g.solid->firstCrossing(objectRay(g, rayHit->ray), rayHit->ray.tnear, rayHit->ray.tfar);
-    if (!c) return;
-    c->surface.normal = glm::normalize(g.worldNormalFromObject * c->surface.normal);
-    auto* context = reinterpret_cast<QueryContext*>(args->context);
-    context->leafGeometry = nullptr;
-    context->crossing = *c;
-    acceptHit(args, *rayHit, c->surface.t);
+    withPacketWidth(args->N, [&](auto width) {
+        constexpr unsigned n = width;
+        RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+        RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+        for (unsigned i = 0; i < n; ++i) {
+            if (!args->valid[i]) continue;
+            // The query's lane by the ray's id (fillPacket), not by i: where the device lacks
+            // native packets of the query's width, Embree repacks the rays into narrower
+            // packets (lane i of one of those is lane i + 8 of a 16-ray query, say).
+            const unsigned id = RTCRayN_id(ray, n, i);
+            LUMO_CHECK_LT(id, context->laneCount);
+            EmbreeScene::AnalyticHit& lane = context->lanes[id];
+            if (!crossing<Leaf>(g, laneRay(ray, n, i), RTCRayN_tnear(ray, n, i),
+                                RTCRayN_tfar(ray, n, i), &lane))
+                continue;
+            RTCRayN_tfar(ray, n, i) = static_cast<float>(lane.t);
+            RTCHitN_primID(hit, n, i) = args->primID;
+            RTCHitN_geomID(hit, n, i) = args->geomID;
+            RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+        }
+    });
 }
 
-void leafOccluded(const RTCOccludedFunctionNArguments* args) {
-    LUMO_CHECK_EQ(args->N, 1u);
-    if (!args->valid[0]) return;
-    auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-    if (geometryOf(args->geometryUserPtr).leaf->nearest(worldRay(*ray), ray->tnear, ray->tfar))
-        ray->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
-}
-
-void csgOccluded(const RTCOccludedFunctionNArguments* args) {
-    LUMO_CHECK_EQ(args->N, 1u);
-    if (!args->valid[0]) return;
+template <bool Leaf>
+void analyticOccluded(const RTCOccludedFunctionNArguments* args) {
     const EmbreeScene::AnalyticGeometry& g = geometryOf(args->geometryUserPtr);
-    auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-    if (g.solid->firstCrossing(objectRay(g, *ray), ray->tnear, ray->tfar))
-        ray->tfar = -std::numeric_limits<float>::infinity();
+    withPacketWidth(args->N, [&](auto width) {
+        constexpr unsigned n = width;
+        for (unsigned i = 0; i < n; ++i) {
+            if (args->valid[i] &&
+                crossing<Leaf>(g, laneRay(args->ray, n, i), RTCRayN_tnear(args->ray, n, i),
+                               RTCRayN_tfar(args->ray, n, i), nullptr))
+                RTCRayN_tfar(args->ray, n, i) =
+                    -std::numeric_limits<float>::infinity();  // occluded
+        }
+    });
 }
 
 // A triangle geometry of `mesh` with positions mapped by m.
@@ -201,7 +246,8 @@ RTCRayHit makeRayHit(const Ray& ray, double tMin, double tMax) {
 
 }  // namespace
 
-EmbreeDevice::EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
+EmbreeDevice::EmbreeDevice(const std::string& config)
+    : device_(rtcNewDevice(config.empty() ? nullptr : config.c_str())) {
     if (!device_) throwEmbree(nullptr, "rtcNewDevice");
 }
 EmbreeDevice::~EmbreeDevice() {
@@ -228,8 +274,18 @@ EmbreeSceneHandle& EmbreeSceneHandle::operator=(EmbreeSceneHandle&& other) noexc
     return *this;
 }
 
-EmbreeScene::EmbreeScene(const scene::RenderScene& scene, Options options) : scene_(scene) {
+EmbreeScene::EmbreeScene(const scene::RenderScene& scene, Options options)
+    : scene_(scene), device_(options.deviceConfig) {
     RTCDevice device = device_.get();
+    LUMO_CHECK(options.packetWidth == 0 || options.packetWidth == 4 || options.packetWidth == 8 ||
+               options.packetWidth == 16);
+    packetWidth_ = options.packetWidth;
+    if (packetWidth_ == 0) {
+        packetWidth_ = rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) ? 16
+                       : rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)
+                           ? 8
+                           : 4;
+    }
     top_ = std::make_unique<EmbreeSceneHandle>(device_);
     const std::size_t shapeCount = scene.shapes.size();
     normalFromObject_.resize(shapeCount);
@@ -283,8 +339,10 @@ EmbreeScene::EmbreeScene(const scene::RenderScene& scene, Options options) : sce
             rtcSetGeometryUserData(g, data.get());
             rtcSetGeometryBoundsFunction(g, analyticBounds, nullptr);
             data->leaf = solid->placedLeaf(data->objectFromWorld, data->worldNormalFromObject);
-            rtcSetGeometryIntersectFunction(g, data->leaf ? leafIntersect : csgIntersect);
-            rtcSetGeometryOccludedFunction(g, data->leaf ? leafOccluded : csgOccluded);
+            rtcSetGeometryIntersectFunction(
+                g, data->leaf ? analyticIntersect<true> : analyticIntersect<false>);
+            rtcSetGeometryOccludedFunction(
+                g, data->leaf ? analyticOccluded<true> : analyticOccluded<false>);
             rtcCommitGeometry(g);
             attach(g, shape, -1);
             solids_.push_back(std::move(solid));
@@ -312,7 +370,8 @@ EmbreeScene::EmbreeScene(const scene::RenderScene& scene, Options options) : sce
 
 EmbreeScene::~EmbreeScene() = default;
 
-void EmbreeScene::meshHit(TraceHit& hit, int shape, unsigned primId, float u, float v) const {
+void EmbreeScene::meshHit(TraceHit& hit, int shape, unsigned primId, float u, float v,
+                          bool texCoord) const {
     const scene::Shape& s = scene_.shapes[static_cast<std::size_t>(shape)];
     const scene::TriangleMesh& mesh = scene_.meshes[static_cast<std::size_t>(s.mesh)];
     const glm::uvec3 tri = mesh.triangles[primId];
@@ -336,7 +395,7 @@ void EmbreeScene::meshHit(TraceHit& hit, int shape, unsigned primId, float u, fl
     } else {
         hit.shadingNormal = hit.geometricNormal;
     }
-    if (mesh.texCoords.size() == mesh.positions.size()) {
+    if (texCoord && mesh.texCoords.size() == mesh.positions.size()) {
         hit.texCoord = w0 * glm::dvec2(mesh.texCoords[tri.x]) +
                        w1 * glm::dvec2(mesh.texCoords[tri.y]) +
                        w2 * glm::dvec2(mesh.texCoords[tri.z]);
@@ -349,54 +408,200 @@ void EmbreeScene::meshHit(TraceHit& hit, int shape, unsigned primId, float u, fl
     }
 }
 
-std::optional<TraceHit> EmbreeScene::intersect(const Ray& ray, double tMin, double tMax) const {
-    if (!validRay(ray) || !(tMin < tMax)) return std::nullopt;
-    QueryContext context;
-    rtcInitIntersectContext(&context.rtc);
-    RTCRayHit rh = makeRayHit(ray, tMin, tMax);
-    rtcIntersect1(top_->get(), &context.rtc, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    const unsigned topId =
-        rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
+EmbreeScene::EmbreeHit embreeHit(RTCRayHitN* rayHit, unsigned n, unsigned i) {
+    RTCRayN* ray = RTCRayHitN_RayN(rayHit, n);
+    RTCHitN* hit = RTCRayHitN_HitN(rayHit, n);
+    return {laneRay(ray, n, i),        RTCRayN_tfar(ray, n, i),      RTCHitN_geomID(hit, n, i),
+            RTCHitN_primID(hit, n, i), RTCHitN_instID(hit, n, i, 0), RTCHitN_u(hit, n, i),
+            RTCHitN_v(hit, n, i)};
+}
+
+// Inlined into both queries: a call here cost the scalar query 3-5% (trace_mrays).
+[[gnu::always_inline]] inline void EmbreeScene::finishHit(std::optional<TraceHit>& out,
+                                                          const Ray& ray, const EmbreeHit& embree,
+                                                          const AnalyticHit& analytic,
+                                                          TexCoords texCoords) const {
+    const unsigned topId = embree.instId != RTC_INVALID_GEOMETRY_ID ? embree.instId : embree.geomId;
     LUMO_CHECK_LT(topId, geometries_.size());
     const GeometryRecord& record = geometries_[topId];
-    std::optional<TraceHit> result;
+    const scene::Shape& shape = scene_.shapes[static_cast<std::size_t>(record.shape)];
+    const bool texCoord = texCoords == TexCoords::Always || shape.texture >= 0;
+    // Filled in place: a TraceHit built aside and copied into the optional stalled on store
+    // forwarding (perf: a quarter of the scalar query's samples before).
+    TraceHit& hit = out.emplace();
     if (record.mesh >= 0) {
-        meshHit(result.emplace(), record.shape, rh.hit.primID, rh.hit.u, rh.hit.v);
-        result->t = rh.ray.tfar;
+        meshHit(hit, record.shape, embree.primId, embree.u, embree.v, texCoord);
+        hit.t = embree.tfar;
     } else {
-        // Filled in place: a TraceHit built aside and copied into the optional stalled on
-        // store forwarding (perf: a quarter of this function's samples before).
-        TraceHit& hit = result.emplace();
-        const scene::Shape& shape = scene_.shapes[static_cast<std::size_t>(record.shape)];
-        hit.t = context.t;
+        hit.t = analytic.t;
         hit.shape = record.shape;
-        if (context.leafGeometry) {
+        if (analytic.leafGeometry) {
             const PlacedSolid::Surface surface =
-                context.leafGeometry->leaf->surfaceAt(worldRay(rh.ray), context.leaf);
+                analytic.leafGeometry->leaf->surfaceAt(embree.floatRay, analytic.leaf, texCoord);
             hit.geometricNormal = hit.shadingNormal = surface.normal;
             hit.texCoord = surface.texCoord;
-            hit.solid = context.leafGeometry->leaf->solidIndex;
+            hit.solid = analytic.leafGeometry->leaf->solidIndex;
         } else {
-            hit.geometricNormal = hit.shadingNormal = context.crossing.surface.normal;
-            hit.texCoord = context.crossing.texCoord;
-            hit.solid = context.crossing.solid;
+            hit.geometricNormal = hit.shadingNormal = analytic.crossing.surface.normal;
+            if (texCoord) hit.texCoord = analytic.crossing.texCoord;
+            hit.solid = analytic.crossing.solid;
         }
         LUMO_CHECK_GE(hit.solid, 0);  // PlacedSolid::solidIndex is -1 unless placedLeaf set it
         const int leafMaterial = scene_.solids[static_cast<std::size_t>(hit.solid)].material;
         hit.material = leafMaterial >= 0 ? leafMaterial : shape.material;
     }
-    result->position = ray.at(result->t);
+    hit.position = ray.at(hit.t);
+}
+
+std::optional<TraceHit> EmbreeScene::intersect(const Ray& ray, double tMin, double tMax,
+                                               TexCoords texCoords) const {
+    // One named result on every path, so that it is built in the caller's storage (NRVO):
+    // built aside and copied, it stalled on store forwarding (perf: 3% of the query).
+    std::optional<TraceHit> result;
+    if (!validRay(ray) || !(tMin < tMax)) return result;
+    AnalyticHit analytic;
+    QueryContext context{{}, &analytic, 1};
+    rtcInitIntersectContext(&context.rtc);
+    RTCRayHit rh = makeRayHit(ray, tMin, tMax);
+    rtcIntersect1(top_->get(), &context.rtc, &rh);
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+        finishHit(result, ray, embreeHit(reinterpret_cast<RTCRayHitN*>(&rh), 1, 0), analytic,
+                  texCoords);
+    }
     return result;
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double tMin, double tMax) const {
     if (!validRay(ray) || !(tMin < tMax)) return false;
-    QueryContext context;
-    rtcInitIntersectContext(&context.rtc);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     RTCRayHit rh = makeRayHit(ray, tMin, tMax);
-    rtcOccluded1(top_->get(), &context.rtc, &rh.ray);
+    rtcOccluded1(top_->get(), &context, &rh.ray);
     return rh.ray.tfar < 0;
+}
+
+namespace {
+
+// Embree's packet types and queries by width.
+template <int K>
+struct Packet;
+template <>
+struct Packet<4> {
+    using RayHit = RTCRayHit4;
+    static constexpr auto intersect = rtcIntersect4;
+    static constexpr auto occluded = rtcOccluded4;
+};
+template <>
+struct Packet<8> {
+    using RayHit = RTCRayHit8;
+    static constexpr auto intersect = rtcIntersect8;
+    static constexpr auto occluded = rtcOccluded8;
+};
+template <>
+struct Packet<16> {
+    using RayHit = RTCRayHit16;
+    static constexpr auto intersect = rtcIntersect16;
+    static constexpr auto occluded = rtcOccluded16;
+};
+
+// Rays [start, start + K) of `rays` (fewer at the end) as Embree's K-ray packet, each lane
+// exactly the scalar query's RTCRayHit; lanes the scalar query would not trace are invalid (and
+// hold a harmless ray).
+template <int K>
+void fillPacket(std::span<const RaySegment> rays, std::size_t start, int* valid,
+                typename Packet<K>::RayHit& packet) {
+    auto* rayHit = reinterpret_cast<RTCRayHitN*>(&packet);
+    for (unsigned i = 0; i < static_cast<unsigned>(K); ++i) {
+        const std::size_t index = start + i;
+        const bool traced =
+            index < rays.size() && validRay(rays[index].ray) && rays[index].tMin < rays[index].tMax;
+        valid[i] = traced ? -1 : 0;
+        const RaySegment harmless{Ray{}, 0, 1};
+        const RaySegment& s = traced ? rays[index] : harmless;
+        RTCRayHit one = makeRayHit(s.ray, s.tMin, s.tMax);
+        one.ray.id = i;  // the lane, for the intersect callback (Embree keeps it when repacking)
+        // RTCRay and a lane of RTCRayN hold the same twelve 4-byte fields in the same order
+        // (rtcore_ray.h: field f of lane i at [f * N + i]).
+        static_assert(sizeof(RTCRay) == 12 * 4);
+        auto* lanes = reinterpret_cast<char*>(RTCRayHitN_RayN(rayHit, K));
+        for (unsigned f = 0; f < 12; ++f)
+            std::memcpy(lanes + 4 * (f * K + i), reinterpret_cast<const char*>(&one.ray) + 4 * f,
+                        4);
+        rtcCopyHitToHitN(RTCRayHitN_HitN(rayHit, K), &one.hit, K, i);
+    }
+}
+
+}  // namespace
+
+// The packet queries keep Embree's default context flags (incoherent): with
+// RTC_INTERSECT_CONTEXT_FLAG_COHERENT, Debian's Embree 3.13.5 never returns from rtcOccluded16 on
+// some packets of a scene with instances and user geometry (EmbreeSceneBatch_test's scene), and
+// the flag gained nothing on the analytic bench scene (trace_mrays).
+template <int K>
+void EmbreeScene::intersectPackets(std::span<const RaySegment> rays,
+                                   std::span<std::optional<TraceHit>> hits,
+                                   TexCoords texCoords) const {
+    for (std::size_t start = 0; start < rays.size(); start += K) {
+        alignas(64) int valid[K];
+        typename Packet<K>::RayHit packet;
+        AnalyticHit lanes[K];
+        fillPacket<K>(rays, start, valid, packet);
+        QueryContext context{{}, lanes, K};
+        rtcInitIntersectContext(&context.rtc);
+        Packet<K>::intersect(valid, top_->get(), &context.rtc, &packet);
+        const std::size_t count = std::min<std::size_t>(K, rays.size() - start);
+        for (unsigned i = 0; i < count; ++i) {
+            std::optional<TraceHit>& out = hits[start + i];
+            const EmbreeHit embree = embreeHit(reinterpret_cast<RTCRayHitN*>(&packet), K, i);
+            if (!valid[i] || embree.geomId == RTC_INVALID_GEOMETRY_ID) {
+                out.reset();
+                continue;
+            }
+            finishHit(out, rays[start + i].ray, embree, lanes[i], texCoords);
+        }
+    }
+}
+
+template <int K>
+void EmbreeScene::occludedPackets(std::span<const RaySegment> rays,
+                                  std::span<std::uint8_t> blocked) const {
+    for (std::size_t start = 0; start < rays.size(); start += K) {
+        alignas(64) int valid[K];
+        typename Packet<K>::RayHit packet;
+        fillPacket<K>(rays, start, valid, packet);
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        Packet<K>::occluded(valid, top_->get(), &context, &packet.ray);
+        const std::size_t count = std::min<std::size_t>(K, rays.size() - start);
+        for (unsigned i = 0; i < count; ++i)
+            blocked[start + i] = valid[i] && packet.ray.tfar[i] < 0 ? 1 : 0;
+    }
+}
+
+void EmbreeScene::intersect(std::span<const RaySegment> rays,
+                            std::span<std::optional<TraceHit>> hits, TexCoords texCoords) const {
+    LUMO_CHECK_EQ(rays.size(), hits.size());
+    switch (packetWidth_) {
+        case 16:
+            return intersectPackets<16>(rays, hits, texCoords);
+        case 8:
+            return intersectPackets<8>(rays, hits, texCoords);
+        default:
+            return intersectPackets<4>(rays, hits, texCoords);
+    }
+}
+
+void EmbreeScene::occluded(std::span<const RaySegment> rays,
+                           std::span<std::uint8_t> blocked) const {
+    LUMO_CHECK_EQ(rays.size(), blocked.size());
+    switch (packetWidth_) {
+        case 16:
+            return occludedPackets<16>(rays, blocked);
+        case 8:
+            return occludedPackets<8>(rays, blocked);
+        default:
+            return occludedPackets<4>(rays, blocked);
+    }
 }
 
 }  // namespace lumo::trace

@@ -76,12 +76,21 @@ glm::dvec3 PathIntegrator::directLight(const scene::Shape& shape, glm::dvec3 p, 
 }
 
 glm::dvec3 PathIntegrator::radiance(const CameraRay& cameraRay, const SampleRandom& random) const {
+    return radiance(cameraRay, scene_.intersect(cameraRay.ray, cameraRay.tMin, cameraRay.tMax),
+                    random);
+}
+
+glm::dvec3 PathIntegrator::radiance(const CameraRay& cameraRay,
+                                    const std::optional<TraceHit>& firstHit,
+                                    const SampleRandom& random) const {
     glm::dvec3 result(0.0), throughput(1.0);
     Ray ray = cameraRay.ray;
     double tMin = cameraRay.tMin, tMax = cameraRay.tMax;
     double bsdfPdf = 0;  // density of the BSDF sample that made `ray` (0: the camera ray)
+    std::optional<TraceHit> later;
     for (int vertex = 0;; ++vertex) {
-        const std::optional<TraceHit> hit = scene_.intersect(ray, tMin, tMax);
+        if (vertex > 0) later = scene_.intersect(ray, tMin, tMax);
+        const std::optional<TraceHit>& hit = vertex == 0 ? firstHit : later;
         if (!hit) {
             const glm::dvec3 d = glm::normalize(ray.direction);
             double weight = 1;

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -18,13 +20,16 @@
 namespace lumo::trace {
 namespace {
 
+// Camera rays per batch query (EmbreeScene::intersect over a span): a few packets.
+constexpr int kBatch = 256;
+
 struct AovSample {
     glm::dvec3 depth{0.0}, normal{0.0}, albedo{0.0};
 };
 
-AovSample aovSample(const EmbreeScene& scene, const Camera& camera, const CameraRay& ray) {
+AovSample aovSample(const EmbreeScene& scene, const Camera& camera, const CameraRay& ray,
+                    const std::optional<TraceHit>& hit) {
     AovSample s;
-    const std::optional<TraceHit> hit = scene.intersect(ray.ray, ray.tMin, ray.tMax);
     if (!hit) return s;
     const scene::RenderScene& rs = scene.renderScene();
     s.depth = glm::dvec3(hit->t * glm::length(ray.ray.direction));
@@ -98,16 +103,17 @@ RenderResult renderImages(const EmbreeScene& scene, const RenderOptions& options
     std::optional<Progress> progress;
     if (options.progress) progress.emplace("trace", static_cast<std::uint64_t>(result.tilesTotal));
 
-    auto sampleRadiance = [&](const CameraRay& ray, const SampleRandom& random) -> glm::dvec3 {
+    auto sampleRadiance = [&](const CameraRay& ray, const std::optional<TraceHit>& hit,
+                              const SampleRandom& random) -> glm::dvec3 {
         switch (options.mode) {
             case RenderMode::Whitted:
-                return glm::dvec3(whitted->radiance(ray));
+                return glm::dvec3(whitted->radiance(ray, hit));
             case RenderMode::Path:
-                return path->radiance(ray, random);
+                return path->radiance(ray, hit, random);
             case RenderMode::AmbientOcclusion:
-                return glm::dvec3(ambientOcclusion(scene, ray, options.visibility, random));
+                return glm::dvec3(ambientOcclusion(scene, ray, hit, options.visibility, random));
             case RenderMode::Shadow:
-                return glm::dvec3(shadowVisibility(scene, ray, options.visibility));
+                return glm::dvec3(shadowVisibility(scene, ray, hit, options.visibility));
         }
         return glm::dvec3(0.0);
     };
@@ -117,33 +123,57 @@ RenderResult renderImages(const EmbreeScene& scene, const RenderOptions& options
         const int x0 = (tile % tilesX) * options.tileSize, y0 = (tile / tilesX) * options.tileSize;
         const int x1 = std::min(x0 + options.tileSize, options.width);
         const int y1 = std::min(y0 + options.tileSize, options.height);
+        // A row's samples in pixel then sample order, k = (x - x0) * samples + s, their camera
+        // rays' first hits found by batch queries of up to kBatch rays (coherent neighbours share
+        // Embree packets); each pixel still sums its samples in order on this thread.
+        const int rowSamples = (x1 - x0) * samples;
+        const int batch = std::min(rowSamples, kBatch);
+        std::vector<CameraRay> rays(static_cast<std::size_t>(batch));
+        std::vector<std::optional<TraceHit>> hits(static_cast<std::size_t>(batch));
+        auto sampleRandom = [&](int x, int y, int s) {
+            const auto pixel = static_cast<std::uint64_t>(y) * options.width + x;
+            return SampleRandom{options.seed, pixel, static_cast<std::uint32_t>(s),
+                                options.sampler};
+        };
         for (int y = y0; y < y1; ++y) {
-            for (int x = x0; x < x1; ++x) {
-                const auto pixel = static_cast<std::uint64_t>(y) * options.width + x;
-                glm::dvec3 sum(0.0);
-                AovSample aovSum;
-                for (int s = 0; s < samples; ++s) {
-                    const SampleRandom random{options.seed, pixel, static_cast<std::uint32_t>(s),
-                                              options.sampler};
+            glm::dvec3 sum(0.0);
+            AovSample aovSum;
+            for (int begin = 0; begin < rowSamples; begin += batch) {
+                const int count = std::min(batch, rowSamples - begin);
+                for (int k = begin; k < begin + count; ++k) {
+                    const int x = x0 + k / samples, s = k % samples;
+                    const SampleRandom random = sampleRandom(x, y, s);
                     const glm::dvec2 u = options.jitter ? random.pair(0) : glm::dvec2(0.5);
                     const int stratum = strata > 1 ? s : 0;
-                    const glm::dvec2 film = pixelSample(x, y, stratum, strata, u, options.filter);
-                    const CameraRay ray = camera.generateRay(film);
-                    sum += sampleRadiance(ray, random);
+                    rays[static_cast<std::size_t>(k - begin)] =
+                        camera.generateRay(pixelSample(x, y, stratum, strata, u, options.filter));
+                }
+                const auto n = static_cast<std::size_t>(count);
+                scene.intersect(std::span(rays.data(), n), std::span(hits.data(), n),
+                                TexCoords::WhereTextured);
+                for (int k = begin; k < begin + count; ++k) {
+                    const int x = x0 + k / samples, s = k % samples;
+                    const CameraRay& ray = rays[static_cast<std::size_t>(k - begin)];
+                    const std::optional<TraceHit>& hit = hits[static_cast<std::size_t>(k - begin)];
+                    sum += sampleRadiance(ray, hit, sampleRandom(x, y, s));
                     if (options.aovs.any()) {
-                        const AovSample a = aovSample(scene, camera, ray);
+                        const AovSample a = aovSample(scene, camera, ray, hit);
                         aovSum.depth += a.depth;
                         aovSum.normal += a.normal;
                         aovSum.albedo += a.albedo;
                     }
+                    if (s + 1 < samples) continue;
+                    const double scale = 1.0 / samples;
+                    result.image.setRgb(x, y, glm::vec3(sum * scale));
+                    if (options.aovs.depth)
+                        result.depth.setRgb(x, y, glm::vec3(aovSum.depth * scale));
+                    if (options.aovs.normal)
+                        result.normal.setRgb(x, y, glm::vec3(aovSum.normal * scale));
+                    if (options.aovs.albedo)
+                        result.albedo.setRgb(x, y, glm::vec3(aovSum.albedo * scale));
+                    sum = glm::dvec3(0.0);
+                    aovSum = AovSample{};
                 }
-                const double scale = 1.0 / samples;
-                result.image.setRgb(x, y, glm::vec3(sum * scale));
-                if (options.aovs.depth) result.depth.setRgb(x, y, glm::vec3(aovSum.depth * scale));
-                if (options.aovs.normal)
-                    result.normal.setRgb(x, y, glm::vec3(aovSum.normal * scale));
-                if (options.aovs.albedo)
-                    result.albedo.setRgb(x, y, glm::vec3(aovSum.albedo * scale));
             }
         }
         tilesDone.fetch_add(1);

@@ -33,7 +33,13 @@ void checkVisibilityOptions(const scene::RenderScene& scene, const VisibilityOpt
 
 double ambientOcclusion(const EmbreeScene& scene, const CameraRay& ray,
                         const VisibilityOptions& options, const SampleRandom& random) {
-    const std::optional<TraceHit> hit = scene.intersect(ray.ray, ray.tMin, ray.tMax);
+    return ambientOcclusion(scene, ray, scene.intersect(ray.ray, ray.tMin, ray.tMax), options,
+                            random);
+}
+
+double ambientOcclusion(const EmbreeScene& scene, const CameraRay& ray,
+                        const std::optional<TraceHit>& hit, const VisibilityOptions& options,
+                        const SampleRandom& random) {
     if (!hit) return 1;
     const SurfaceFrame frame = surfaceFrame(ray.ray.direction, *hit);
     const glm::dvec3 d = cosineHemisphere(frame.normal, random.pair(kFirstIntegratorDimension));
@@ -45,7 +51,11 @@ double ambientOcclusion(const EmbreeScene& scene, const CameraRay& ray,
 
 double shadowVisibility(const EmbreeScene& scene, const CameraRay& ray,
                         const VisibilityOptions& options) {
-    const std::optional<TraceHit> hit = scene.intersect(ray.ray, ray.tMin, ray.tMax);
+    return shadowVisibility(scene, ray, scene.intersect(ray.ray, ray.tMin, ray.tMax), options);
+}
+
+double shadowVisibility(const EmbreeScene& scene, const CameraRay& ray,
+                        const std::optional<TraceHit>& hit, const VisibilityOptions& options) {
     if (!hit) return 1;
     const scene::RenderScene& rs = scene.renderScene();
     const SurfaceFrame frame = surfaceFrame(ray.ray.direction, *hit);

@@ -43,6 +43,12 @@ glm::vec3 WhittedIntegrator::radiance(const CameraRay& ray) const {
     return radiance(ray.ray, ray.tMin, ray.tMax, 0, 1.0);
 }
 
+glm::vec3 WhittedIntegrator::radiance(const CameraRay& ray,
+                                      const std::optional<TraceHit>& firstHit) const {
+    if (!firstHit) return glm::vec3(escaped(ray.ray.direction));
+    return glm::vec3(shade(ray.ray, *firstHit, 0, 1.0));
+}
+
 glm::vec3 WhittedIntegrator::radiance(const Ray& ray, double tMin, double tMax, int depth,
                                       double weight) const {
     const std::optional<TraceHit> hit = scene_.intersect(ray, tMin, tMax);

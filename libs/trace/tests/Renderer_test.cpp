@@ -83,7 +83,9 @@ TEST(TraceRenderer, IdenticalImagesForOneAndTwoThreadsAndAnyTileSize) {
     options.tileSize = 5;
     const image::Image otherTiles = render(scene, options);
     ASSERT_EQ(one.valueCount(), two.valueCount());
-    // Bit-exact: memcmp, no tolerance.
+    // Bit-exact: memcmp, no tolerance. (Another tile size regroups the camera rays' packets,
+    // which could only matter for a ray through an exact tie of two surfaces, EmbreeScene.h;
+    // the jittered rays of this scene meet none.)
     EXPECT_EQ(std::memcmp(one.data(), two.data(), one.valueCount() * sizeof(float)), 0);
     EXPECT_EQ(std::memcmp(one.data(), otherTiles.data(), one.valueCount() * sizeof(float)), 0);
     // And the picture is not trivial: several distinct values.

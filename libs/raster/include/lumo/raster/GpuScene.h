@@ -18,6 +18,7 @@
 #include "lumo/gl/Sampler.h"
 #include "lumo/gl/Texture.h"
 #include "lumo/gl/VertexArray.h"
+#include "lumo/raster/PrimitiveDetail.h"
 #include "lumo/raster/ViewSetup.h"
 #include "lumo/scene/RenderScene.h"
 
@@ -66,21 +67,38 @@ struct GpuTexture {
     bool cube = false;
 };
 
+// What the shader computes for a light (lighting.glsl's kLight*): a SpotLight whose beamWidth is
+// at least its cutOffAngle (VRML's defaults are) has a hard edge, spot = 1 inside the cone and 0
+// outside: a comparison of cosines, where the ramp of a soft edge needs the angle (an acos).
+enum class GpuLightKind { Directional = 0, Point = 1, Spot = 2, HardEdgedSpot = 3 };
+inline constexpr int kGpuLightKinds = 4;
+GpuLightKind gpuLightKind(const scene::Light& light);
+
 // One light: the std430 layout of the lights buffer and the five vec4 of a draw's uLights
 // uniform (lighting.glsl's Light).
 struct GpuLight {
     glm::vec4 colourIntensity;    // rgb colour, intensity
-    glm::vec4 positionType;       // world position, type (0 directional, 1 point, 2 spot)
+    glm::vec4 positionType;       // world position, GpuLightKind
     glm::vec4 directionAmbient;   // direction of travel (as given; the shader normalises it),
                                   // ambientIntensity
     glm::vec4 attenuationRadius;  // a0 a1 a2, radius
-    glm::vec4 spotAngles;         // beamWidth, cutOffAngle (radians), 0, 0
+    glm::vec4 spotAngles;         // beamWidth, cutOffAngle (radians), cos(cutOffAngle), 0
 };
 
 struct GpuSceneOptions {
-    // Trilinear, 16x anisotropic texture filtering (the default); false: bilinear from level 0
-    // only, as the ray tracer samples textures (TextureSampling.h), for comparisons with it.
+    // Trilinear texture filtering (the default); false: bilinear from level 0 only, as the ray
+    // tracer samples textures (TextureSampling.h), for comparisons with it.
     bool mipmaps = true;
+    // The most anisotropy of mipmapped 2D textures (clamped to what GL offers; 1: trilinear
+    // only). On Mesa llvmpipe 16x costs a fifth of lights.x3dv's opaque pass, for three small
+    // textured cones (docs/BENCHMARKS.md).
+    float maxAnisotropy = 16.0f;
+};
+
+// A coarser cut of a curved primitive's mesh (PrimitiveDetail.h).
+struct GpuMeshCut {
+    DetailCut cut;
+    GpuMesh mesh;
 };
 
 class GpuScene {
@@ -89,12 +107,16 @@ public:
 
     const scene::RenderScene& scene() const { return *scene_; }
     const std::vector<std::optional<GpuMesh>>& meshes() const { return meshes_; }
+    // Mesh i's coarser cuts, finest first, when it is a curved primitive's (hasDetailCuts of
+    // the first shape that draws it); empty otherwise.
+    std::span<const GpuMeshCut> meshCuts(std::size_t mesh) const { return meshCuts_[mesh]; }
     const std::vector<std::optional<GpuLineSet>>& lineSets() const { return lineSets_; }
     const std::vector<std::optional<GpuTexture>>& textures() const { return textures_; }
     const gl::Buffer& lights() const { return lights_; }
     const gl::Buffer& lightIndices() const { return lightIndices_; }
     // Shape i's lights are lightIndices[lightOffsets[i], lightOffsets[i] + lightCounts[i]),
-    // directional lights first, then point, then spot lights (each type in scope-rule order).
+    // in GpuLightKind order: directional, point, spot, hard-edged spot (each kind in scope-rule
+    // order).
     int lightOffset(std::size_t shape) const { return lightOffsets_[shape]; }
     int lightCount(std::size_t shape) const { return lightCounts_[shape]; }
     // The same lights, packed, in the same order: what a draw sets as uniforms.
@@ -115,6 +137,7 @@ public:
 private:
     const scene::RenderScene* scene_;
     std::vector<std::optional<GpuMesh>> meshes_;
+    std::vector<std::vector<GpuMeshCut>> meshCuts_;  // by mesh
     std::vector<std::optional<GpuLineSet>> lineSets_;
     std::vector<std::optional<GpuTexture>> textures_;
     gl::Buffer lights_;

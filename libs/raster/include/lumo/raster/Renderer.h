@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "lumo/gl/Context.h"
 #include "lumo/gl/FinishTimer.h"
@@ -60,6 +61,11 @@ struct FrameSettings {
     // Time each pass (Renderer::passTimings, gl::FinishTimer). Off by default: each pass then
     // waits for the GPU to finish (glFinish), which a display loop would not.
     bool timePasses = false;
+    // Screen-adaptive detail of the curved primitives (PrimitiveDetail.h): each is drawn by the
+    // coarsest of its cuts whose outline stays within this many pixels of the exact one; 0
+    // draws the scene builder's meshes as they are (what comparisons with the ray tracer's
+    // --tessellate mode need).
+    float detailTolerancePixels = 0.5f;
 };
 
 // What each pass of one frame costs (gl::FinishTimer: wall clock and process CPU milliseconds
@@ -97,6 +103,8 @@ public:
     const gl::Texture& depth() const { return *depth_; }
     // Where the last frame differs from a one-colour background: what the tone map reads.
     const DrawnRegion& drawnRegion() const { return drawn_; }
+    // Triangles the last frame drew (each mesh draw's, both passes of a transparent one).
+    std::size_t trianglesDrawn() const { return trianglesDrawn_; }
     // The last frame's pass times when it was rendered with FrameSettings::timePasses, else empty.
     const std::optional<PassTimings>& passTimings() const { return passTimings_; }
 
@@ -115,10 +123,12 @@ public:
         bool lit = true;
         bool specularColour = false;  // Material.specularColor is not black
         bool fog = false;
-        // The draw's lights by type (directional, point, spot; GpuScene orders each shape's
-        // lights so), each light's code unrolled for its type (lighting.glsl); {-1, -1, -1}
-        // for more than kMaxUnrolledLights: a loop over GpuScene's lights buffer.
-        std::array<int, 3> lightsOfType{};
+        bool vertexColours = false;  // the mesh has per-vertex colours (an interpolated varying)
+        // The draw's lights by kind (GpuLightKind; GpuScene orders each shape's lights so), each
+        // light's code unrolled for its kind (lighting.glsl); all -1 for more than
+        // kMaxUnrolledLights: a loop over GpuScene's lights buffer.
+        std::array<int, kGpuLightKinds> lightsOfType{};
+        int shOrder = 2;  // ImageLighting::shOrder (LUMO_SH_ORDER of ibl.glsl); 2 without ibl
         auto operator<=>(const SceneVariant&) const = default;
     };
     // Above this many lights a shape's program loops over the lights buffer instead.
@@ -152,6 +162,9 @@ private:
     bool specularImageLighting() const { return imageLighting_ && iblSpecular_; }
     std::optional<PassTimings> passTimings_;
     DrawnRegion drawn_;
+    // This frame's mesh per shape (the builder's or a coarser cut; null for none).
+    std::vector<const GpuMesh*> shapeMeshes_;
+    std::size_t trianglesDrawn_ = 0;
 };
 
 }  // namespace lumo::raster

@@ -19,7 +19,8 @@ namespace lumo::raster {
 
 class ScreenCoverage {
 public:
-    static constexpr int kTileSize = 32;  // pixels
+    // Pixels. 16 rather than 32: lights.x3dv's region falls from 16% to 13% of the frame.
+    static constexpr int kTileSize = 16;
 
     // A width x height frame (pixels, > 0) with nothing covered.
     ScreenCoverage(int width, int height);

@@ -41,6 +41,11 @@ struct TriangleMesh {
     std::vector<glm::uvec3> triangles;
     // VRML `solid`: back faces may be culled (the ray tracer still intersects them).
     bool solid = true;
+    // The curved primitives (Sphere, Cylinder, Cone) record the slices around their axis and
+    // (Sphere) the stacks pole to pole they were cut into (Tessellation.h), so that a renderer
+    // can cut the same primitive more coarsely where it is small on screen; 0 for other meshes.
+    int slices = 0;
+    int stacks = 0;
 
     std::size_t triangleCount() const { return triangles.size(); }
 };

@@ -130,7 +130,8 @@ struct PlacedSolid {
     int solidIndex = -1;  // the leaf's index in RenderScene::solids (TraceHit::solid)
 
     std::optional<PartCrossing> nearest(const Ray& worldRay, double tMin, double tMax) const;
-    Surface surfaceAt(const Ray& worldRay, PartCrossing crossing) const;
+    // texCoord false: Surface::texCoord is left (0, 0), saving the texture mapping (an atan2).
+    Surface surfaceAt(const Ray& worldRay, PartCrossing crossing, bool texCoord = true) const;
 };
 
 }  // namespace lumo::trace

@@ -29,11 +29,7 @@ struct CameraOptions {
 // A primary ray, its direction unit length, and the part of it inside the view volume: from the
 // near plane (NavigationInfo avatarSize[0] / 2) to visibilityLimit (0: unbounded), both planes
 // perpendicular to the view direction.
-struct CameraRay {
-    Ray ray;
-    double tMin = 0;
-    double tMax = 0;
-};
+using CameraRay = RaySegment;
 
 class Camera {
 public:

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -65,6 +66,11 @@ public:
 
     // Radiance along a camera ray, one path; linear RGB.
     glm::dvec3 radiance(const CameraRay& ray, const SampleRandom& random) const;
+    // The same given firstHit, the camera ray's first hit as scene.intersect(ray.ray, ray.tMin,
+    // ray.tMax) finds it (or the batch query; texture coordinates are read on textured Shapes
+    // only).
+    glm::dvec3 radiance(const CameraRay& ray, const std::optional<TraceHit>& firstHit,
+                        const SampleRandom& random) const;
 
 private:
     glm::dvec3 directLight(const scene::Shape& shape, glm::dvec3 p, glm::dvec3 wo,

@@ -17,6 +17,13 @@ struct Ray {
     glm::dvec3 at(double t) const { return origin + t * direction; }
 };
 
+// A ray and the open interval tMin < t < tMax of it that a query looks at.
+struct RaySegment {
+    Ray ray;
+    double tMin = 0;
+    double tMax = 0;
+};
+
 // The ray in another frame by an affine map: origin as a point, direction as a vector (not
 // renormalised). The sums are grouped as GLM's mat4 * vec4, (c0 x + c1 y) + (c2 z + c3 w), so the
 // result is GLM's to the bit, without its fourth row and the direction's zero translation.

@@ -2,7 +2,10 @@
 // samples (Camera.h pixelSample: stratified, filter by placement), each sample the radiance of
 // one camera ray by the chosen mode's integrator. Random numbers are counter-based
 // (CounterRandom.h), and every pixel is summed in sample order on one thread, so the image is
-// bit for bit the same for any thread count and tile size.
+// bit for bit the same for any thread count. Camera rays go to EmbreeScene's batch query a tile
+// row at a time (packets of neighbouring rays); their first hits are the scalar query's bit for
+// bit but for exact ties (EmbreeScene.h: a ray through the edge two triangles share), where
+// another tile size, which regroups the packets, may keep the other triangle.
 //
 // AOVs (arbitrary output variables) of the camera ray's first hit, averaged over the pixel's
 // samples like the image, 3 channels each, 0 where the ray hits nothing:

@@ -17,6 +17,8 @@
 // shadow map should. Camera rays that hit nothing give 1. Results are grey (R = G = B).
 #pragma once
 
+#include <optional>
+
 #include "lumo/trace/Camera.h"
 #include "lumo/trace/CounterRandom.h"
 #include "lumo/trace/EmbreeScene.h"
@@ -36,5 +38,12 @@ double ambientOcclusion(const EmbreeScene& scene, const CameraRay& ray,
                         const VisibilityOptions& options, const SampleRandom& random);
 double shadowVisibility(const EmbreeScene& scene, const CameraRay& ray,
                         const VisibilityOptions& options);
+// The same given firstHit, the camera ray's first hit as scene.intersect(ray.ray, ray.tMin,
+// ray.tMax) finds it (or the batch query; texture coordinates are not read).
+double ambientOcclusion(const EmbreeScene& scene, const CameraRay& ray,
+                        const std::optional<TraceHit>& firstHit, const VisibilityOptions& options,
+                        const SampleRandom& random);
+double shadowVisibility(const EmbreeScene& scene, const CameraRay& ray,
+                        const std::optional<TraceHit>& firstHit, const VisibilityOptions& options);
 
 }  // namespace lumo::trace

@@ -21,6 +21,8 @@
 // into its faces.
 #pragma once
 
+#include <optional>
+
 #include <glm/vec3.hpp>
 
 #include "lumo/scene/RenderScene.h"
@@ -47,6 +49,10 @@ public:
 
     // Radiance along a ray, linear RGB.
     glm::vec3 radiance(const CameraRay& ray) const;
+    // The same given firstHit, the camera ray's first hit as scene.intersect(ray.ray, ray.tMin,
+    // ray.tMax) finds it (or the batch query; texture coordinates are read on textured Shapes
+    // only).
+    glm::vec3 radiance(const CameraRay& ray, const std::optional<TraceHit>& firstHit) const;
     glm::vec3 radiance(const Ray& ray, double tMin, double tMax, int depth, double weight) const;
 
 private:
