@@ -105,7 +105,8 @@ std::vector<const GpuMesh*> meshesToDraw(const GpuScene& gpu, const ViewSetup& v
         const std::span<const GpuMeshCut> cuts = gpu.meshCuts(std::size_t(shape.mesh));
         // A textured primitive keeps its mesh: a coarser cut moves the texture under the pixels
         // by up to the tolerance, which a detailed texture shows (kings_head.wrl's crown).
-        if (cuts.empty() || !(tolerancePixels > 0.0f) || shape.texture >= 0) continue;
+        if (cuts.empty() || !(tolerancePixels > 0.0f) || shape.texture >= 0 || shape.solid < 0)
+            continue;
         std::vector<DetailCut> levels;
         for (const GpuMeshCut& c : cuts) levels.push_back(c.cut);
         const float radius = scene.solids[std::size_t(shape.solid)].radius;

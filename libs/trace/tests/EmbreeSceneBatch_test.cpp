@@ -2,9 +2,8 @@
 // hit, bit for bit, for every ray of a scene with every analytic kind, a CSG solid, an instanced
 // mesh and a world mesh, over incoherent rays, coherent bundles (whole packets on one solid) and
 // rays the queries reject (NaN, infinite, zero direction, tMin >= tMax).
-#include <gtest/gtest.h>
-
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lumo/trace/EmbreeScene.h"
@@ -133,11 +133,20 @@ std::string hitDifference(const std::optional<TraceHit>& a, const std::optional<
 
 glm::dvec3 randomDirection(std::mt19937& rng) {
     std::normal_distribution<double> n;
-    return glm::dvec3(n(rng), n(rng), n(rng));
+    // One draw per statement: the order of a call's arguments is the compiler's choice, and
+    // GCC and Clang differ, which would give the two builds different rays.
+    const double x = n(rng);
+    const double y = n(rng);
+    const double z = n(rng);
+    return glm::dvec3(x, y, z);
 }
 
 // Incoherent rays, then coherent bundles (16 x 16 from one eye), with every 7th to 11th ray made
 // one the queries reject. 4000 + 7 rays: not a whole number of packets.
+// 2000 random rays, then 16 x 16 bundles, two at each Shape; not a multiple of 16, so that the
+// last packet is partial.
+constexpr std::size_t kBatchRays = 6007;
+
 std::vector<RaySegment> batchRays() {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> box(-7, 7), unit(0, 1);
@@ -150,8 +159,10 @@ std::vector<RaySegment> batchRays() {
     // Aimed at each Shape's centre in turn (batchScene).
     const glm::dvec3 centres[] = {{0, 0, 0},  {3, 0, 0}, {-3, 0, 0}, {0, 3, 0},
                                   {0, -3, 0}, {3, 3, 0}, {-3, 3, 0}, {0, 0, -4}};
-    for (int bundle = 0; rays.size() < 4007; ++bundle) {
-        const glm::dvec3 eye(box(rng), box(rng), 8 + unit(rng));
+    for (int bundle = 0; rays.size() < kBatchRays; ++bundle) {
+        const double eyeX = box(rng);
+        const double eyeY = box(rng);
+        const glm::dvec3 eye(eyeX, eyeY, 8 + unit(rng));
         const glm::dvec3 target = centres[bundle % 8] + 0.3 * randomDirection(rng);
         const glm::dvec3 forward = glm::normalize(target - eye);
         const glm::dvec3 right = glm::normalize(glm::cross(forward, {0, 1, 0}));
@@ -161,7 +172,7 @@ std::vector<RaySegment> batchRays() {
                 rays.push_back(
                     {{eye, forward + 0.02 * ((x - 7.5) * right + (y - 7.5) * up)}, 0.1, 1e30});
     }
-    rays.resize(4007);
+    rays.resize(kBatchRays);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -216,7 +227,8 @@ TEST_P(EmbreeSceneBatch, HitsAreTheScalarQueriesBitForBit) {
         EXPECT_EQ(differences, 0);
         // Every Shape was hit, so every kind of geometry was compared.
         for (std::size_t s = 0; s < hitsPerShape.size(); ++s)
-            EXPECT_GT(hitsPerShape[s], 20) << "shape " << s;
+            EXPECT_GT(hitsPerShape[s], 20)
+                << "shape " << s << " hit " << hitsPerShape[s] << " times";
     }
 }
 
@@ -236,10 +248,23 @@ TEST_P(EmbreeSceneBatch, OcclusionIsTheScalarQueries) {
     EXPECT_LT(count, 3500);
 }
 
+// Test names from the setup (not GoogleTest's default, the parameter's bytes, which hold a
+// pointer: the names would differ between CTest's listing and the run).
+std::string packetSetupName(const testing::TestParamInfo<PacketSetup>& info) {
+    std::string name = "Width" + std::to_string(info.param.width);
+    const std::string config = info.param.deviceConfig;
+    if (!config.empty()) {
+        name += "Under";
+        for (char c : config)
+            if (std::isalnum(static_cast<unsigned char>(c))) name += c;
+    }
+    return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(PacketWidths, EmbreeSceneBatch,
                          testing::Values(PacketSetup{4}, PacketSetup{8}, PacketSetup{16},
-                                         PacketSetup{16, "isa=avx2"},
-                                         PacketSetup{8, "isa=sse4.2"}));
+                                         PacketSetup{16, "isa=avx2"}, PacketSetup{8, "isa=sse4.2"}),
+                         packetSetupName);
 
 TEST(EmbreeSceneTexCoords, WhereTexturedLeavesUntexturedShapesAtZero) {
     const scene::RenderScene rs = batchScene();
