@@ -58,7 +58,7 @@ struct BenchOptions {
     int warmup = 5;
     double windowSeconds = 0.0;    // 0: headless
     float anisotropy = 16.0f;      // GpuSceneOptions::maxAnisotropy
-    float detailTolerance = 0.5f;  // FrameSettings::detailTolerancePixels
+    float detailTolerance = 1.0f;  // FrameSettings::detailTolerancePixels
 };
 
 double median(std::vector<double> values) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <span>
 #include <string>
 
@@ -162,8 +163,12 @@ GpuLightKind gpuLightKind(const scene::Light& light) {
         case scene::LightType::Point:
             return GpuLightKind::Point;
         case scene::LightType::Spot:
-            return light.beamWidth >= light.cutOffAngle ? GpuLightKind::HardEdgedSpot
-                                                        : GpuLightKind::Spot;
+            // Outside [0, pi] the cosine would not order angles as lumoSpotFactor does (VRML
+            // gives cutOffAngle [0, pi/2]; a file may not): the general kind then.
+            return light.beamWidth >= light.cutOffAngle && light.cutOffAngle >= 0.0f &&
+                           light.cutOffAngle <= std::numbers::pi_v<float>
+                       ? GpuLightKind::HardEdgedSpot
+                       : GpuLightKind::Spot;
     }
     LUMO_CHECK(false);
     return GpuLightKind::Directional;
@@ -188,10 +193,11 @@ GpuScene::GpuScene(const scene::RenderScene& scene, const GpuSceneOptions& optio
             meshes_[i] = uploadMesh(scene.meshes[i], "mesh " + std::to_string(i));
     // Coarser cuts of the curved primitives' meshes (PrimitiveDetail.h). A primitive's mesh is
     // shared only by the Shapes of one geometry node (DEF/USE), so one Shape's solid serves.
+    // Textured shapes keep the builder's mesh (Renderer), so a mesh only they draw gets none.
     meshCuts_.resize(scene.meshes.size());
     std::vector<bool> cutsDecided(scene.meshes.size(), false);
     for (const scene::Shape& shape : scene.shapes) {
-        if (shape.mesh < 0 || shape.solid < 0) continue;
+        if (shape.mesh < 0 || shape.solid < 0 || shape.texture >= 0) continue;
         const auto m = std::size_t(shape.mesh);
         if (m >= scene.meshes.size() || cutsDecided[m] || !meshes_[m]) continue;
         cutsDecided[m] = true;

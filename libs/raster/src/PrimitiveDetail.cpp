@@ -55,23 +55,44 @@ bool hasDetailCuts(const scene::Solid& solid, const scene::TriangleMesh& mesh) {
 
 float cutDeviationPixels(float radiusPixels, const DetailCut& cut) {
     constexpr float kPi = std::numbers::pi_v<float>;
-    float angle = 2.0f * kPi / float(cut.slices);
-    if (cut.stacks > 0) angle = std::max(angle, kPi / float(cut.stacks));
-    return radiusPixels * (1.0f - std::cos(0.5f * angle));
+    // Around the axis the polygon's edges fall short of the circle by r (1 - cos(pi / slices)).
+    // A sphere's triangles span a step of 2 pi / slices by pi / stacks; the surface lies
+    // farthest from a triangle at the middle of its long edge, half a diagonal from its corners,
+    // at angular radius rho with cos rho = cos(pi / slices) cos(pi / (2 stacks)) (spherical
+    // Pythagoras; widest at the equator).
+    float cosine = std::cos(kPi / float(cut.slices));
+    if (cut.stacks > 0) cosine *= std::cos(kPi / (2.0f * float(cut.stacks)));
+    return radiusPixels * (1.0f - cosine);
 }
+
+namespace {
+
+float largestScale(const glm::mat4& m) {
+    // The largest singular value of the linear part, bounded by the largest Gershgorin row sum
+    // of M^T M: exact when the columns are orthogonal (rotation and scale), above it under shear.
+    const glm::mat3 linear(m);
+    const glm::mat3 gram = glm::transpose(linear) * linear;
+    float bound = 0.0f;
+    for (int i = 0; i < 3; ++i)
+        bound = std::max(bound, std::abs(gram[i][0]) + std::abs(gram[i][1]) + std::abs(gram[i][2]));
+    return std::sqrt(bound);
+}
+
+}  // namespace
 
 std::optional<float> projectedRadiusPixels(const ViewSetup& view, const glm::mat4& worldFromObject,
                                            const Bounds& objectBounds, float radius) {
     if (objectBounds.empty()) return std::nullopt;
-    const float scale = std::max({glm::length(glm::vec3(worldFromObject[0])),
-                                  glm::length(glm::vec3(worldFromObject[1])),
-                                  glm::length(glm::vec3(worldFromObject[2]))});
+    const float scale = largestScale(worldFromObject);
     const glm::vec3 centre = 0.5f * (objectBounds.lower + objectBounds.upper);
     const float reach = scale * 0.5f * glm::length(objectBounds.upper - objectBounds.lower);
-    const glm::vec4 viewCentre = view.viewFromWorld * (worldFromObject * glm::vec4(centre, 1.0f));
+    const glm::vec3 viewCentre(view.viewFromWorld * (worldFromObject * glm::vec4(centre, 1.0f)));
     const float nearest = -viewCentre.z - reach;  // distance along the view axis
     if (!(nearest > view.nearDistance) || !(view.unitsPerPixel > 0.0f)) return std::nullopt;
-    return scale * radius / (nearest * view.unitsPerPixel);
+    // Off the view axis, at angle theta, perspective stretches the image radially by
+    // 1 / cos theta = |centre| / depth.
+    const float offAxis = glm::length(viewCentre) / -viewCentre.z;
+    return scale * radius * offAxis / (nearest * view.unitsPerPixel);
 }
 
 int chooseCut(std::span<const DetailCut> cuts, std::optional<float> radiusPixels,

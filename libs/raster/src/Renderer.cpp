@@ -94,7 +94,10 @@ glm::vec3 storedColour(glm::vec3 colour, gl::TextureFormat format) {
 // Each shape's mesh this frame: the builder's, or the coarsest cut within the tolerance
 // (PrimitiveDetail.h); null for line sets and shapes without a mesh.
 std::vector<const GpuMesh*> meshesToDraw(const GpuScene& gpu, const ViewSetup& view,
-                                         float tolerancePixels) {
+                                         const FrameSettings& settings) {
+    // Gouraud and flat shading would show a cut's coarser faces in the lighting itself.
+    const float tolerancePixels =
+        settings.shading == ShadingMode::Phong ? settings.detailTolerancePixels : 0.0f;
     const scene::RenderScene& scene = gpu.scene();
     std::vector<const GpuMesh*> out(scene.shapes.size(), nullptr);
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
@@ -238,7 +241,7 @@ const gl::Texture& Renderer::render(gl::StateCache& cache, const GpuScene& gpu,
             opaque.push_back(i);
         }
     }
-    shapeMeshes_ = meshesToDraw(gpu, view, settings.detailTolerancePixels);
+    shapeMeshes_ = meshesToDraw(gpu, view, settings);
     trianglesDrawn_ = 0;
     drawn_ = regionDrawn(gpu, view, settings.hdrFormat, shapeMeshes_);
     std::stable_sort(transparent.begin(), transparent.end(),

@@ -74,24 +74,44 @@ TEST(PrimitiveDetail, OnlyLeafCurvedPrimitivesAtTheOriginHaveCuts) {
                                scene::cylinderMesh(1.0f, 2.0f, true, true, true, {})));
 }
 
-TEST(PrimitiveDetail, DeviationIsTheSagittaOfTheLargestStep) {
-    // 16 slices: 22.5 degrees between neighbours around the axis, r (1 - cos 11.25 deg).
+TEST(PrimitiveDetail, DeviationIsTheSagittaOfTheWidestGap) {
+    // 16 slices around the axis: edges 22.5 degrees long, r (1 - cos 11.25 deg).
     const float r = 40.0f;
-    const double expected = r * (1.0 - std::cos(std::numbers::pi / 16.0));
-    EXPECT_NEAR(cutDeviationPixels(r, {.slices = 16}), expected, 1e-4);
-    // A sphere cut into 16 slices and 4 stacks: the 45-degree stack step is the larger.
+    EXPECT_NEAR(cutDeviationPixels(r, {.slices = 16}),
+                r * (1.0 - std::cos(std::numbers::pi / 16.0)), 1e-4);
+    // A sphere of 16 slices and 4 stacks: triangles 22.5 by 45 degrees, whose farthest point
+    // from the surface is half a diagonal from the corners.
     EXPECT_NEAR(cutDeviationPixels(r, {.slices = 16, .stacks = 4}),
-                r * (1.0 - std::cos(std::numbers::pi / 8.0)), 1e-4);
+                r * (1.0 - std::cos(std::numbers::pi / 16.0) * std::cos(std::numbers::pi / 8.0)),
+                1e-4);
+    // Brute force: the point of a triangle of the 16 x 8 grid next to the equator (a ring)
+    // nearest the centre.
+    const auto onSphere = [](double longitude, double latitude) {
+        return glm::dvec3(std::cos(latitude) * std::cos(longitude),
+                          std::cos(latitude) * std::sin(longitude), std::sin(latitude));
+    };
+    const double a = 2.0 * std::numbers::pi / 16.0, b = std::numbers::pi / 8.0;
+    const glm::dvec3 p0 = onSphere(0, 0), p1 = onSphere(a, 0), p2 = onSphere(a, b);
+    double nearest = 1.0;
+    for (int i = 0; i <= 200; ++i)
+        for (int j = 0; i + j <= 200; ++j) {
+            const glm::dvec3 q = p0 + (i / 200.0) * (p1 - p0) + (j / 200.0) * (p2 - p0);
+            nearest = std::min(nearest, glm::length(q));
+        }
+    // The bound holds, and is tight to 2% (0.0381 against 0.0374).
+    const double bound = cutDeviationPixels(1.0f, {.slices = 16, .stacks = 8});
+    EXPECT_GE(bound, 1.0 - nearest);
+    EXPECT_LE(bound, 1.03 * (1.0 - nearest));
 }
 
 TEST(PrimitiveDetail, TheCoarsestCutWithinTheToleranceIsChosen) {
     const std::vector<DetailCut> cuts{{16, 8}, {8, 4}};
-    // 16 slices stray 0.0192 r, 8 slices 0.0761 r.
-    EXPECT_EQ(chooseCut(cuts, 5.0f, 0.5f), 1);     // 0.38 px
-    EXPECT_EQ(chooseCut(cuts, 20.0f, 0.5f), 0);    // 1.52 px at 8, 0.38 at 16
-    EXPECT_EQ(chooseCut(cuts, 100.0f, 0.5f), -1);  // 1.92 px at 16: the builder's mesh
+    // The 16 x 8 sphere strays 0.0381 r, the 8 x 4 one 0.146 r.
+    EXPECT_EQ(chooseCut(cuts, 3.0f, 0.5f), 1);     // 0.44 px
+    EXPECT_EQ(chooseCut(cuts, 10.0f, 0.5f), 0);    // 1.46 px at 8 x 4, 0.38 at 16 x 8
+    EXPECT_EQ(chooseCut(cuts, 100.0f, 0.5f), -1);  // 3.8 px at 16 x 8: the builder's mesh
     EXPECT_EQ(chooseCut(cuts, std::nullopt, 0.5f), -1);
-    EXPECT_EQ(chooseCut(cuts, 5.0f, 0.0f), -1);
+    EXPECT_EQ(chooseCut(cuts, 3.0f, 0.0f), -1);
 }
 
 TEST(PrimitiveDetail, ProjectedRadiusIsTakenAtTheNearestPointOfTheBounds) {
@@ -111,6 +131,19 @@ TEST(PrimitiveDetail, ProjectedRadiusIsTakenAtTheNearestPointOfTheBounds) {
     const std::optional<float> s = projectedRadiusPixels(view, stretched, bounds, 1.0f);
     ASSERT_TRUE(s.has_value());
     EXPECT_NEAR(*s, 2.0f / ((10.0f - 2.0f * reach) * view.unitsPerPixel), 1e-3f);
+    // Off the view axis, perspective stretches the image radially by 1 / cos theta.
+    glm::mat4 aside(1.0f);
+    aside[3] = glm::vec4(5.0f, 0.0f, 0.0f, 1.0f);
+    const std::optional<float> o = projectedRadiusPixels(view, aside, bounds, 1.0f);
+    ASSERT_TRUE(o.has_value());
+    EXPECT_NEAR(*o, std::sqrt(125.0f) / 10.0f / ((10.0f - reach) * view.unitsPerPixel), 1e-3f);
+    // Sheared (x += y): the bound on the largest singular value (1.618) is sqrt(3).
+    glm::mat4 sheared(1.0f);
+    sheared[1][0] = 1.0f;
+    const std::optional<float> h = projectedRadiusPixels(view, sheared, bounds, 1.0f);
+    ASSERT_TRUE(h.has_value());
+    const float root3 = std::sqrt(3.0f);
+    EXPECT_NEAR(*h, root3 / ((10.0f - root3 * reach) * view.unitsPerPixel), 1e-3f);
     // Bounds reaching the near plane: no radius, the finest mesh.
     glm::mat4 near(1.0f);
     near[3] = glm::vec4(0.0f, 0.0f, 9.0f, 1.0f);
@@ -173,15 +206,24 @@ TEST_F(PrimitiveDetailFrame, SmallPrimitivesAreDrawnCoarserAndTheFrameBarelyChan
     // The builder's meshes: 32 x 16 spheres (2 * 32 * 15), a capped 32-slice cylinder (4 * 32)
     // and cone (2 * 32).
     EXPECT_EQ(exactTriangles, 2u * 960u + 128u + 64u);
-    // The near sphere (about 44 pixels of radius at its nearest: 16 slices would stray 0.84)
-    // keeps its mesh; the far ones (about 10 pixels) are cut into 16 slices (8 stacks), which
-    // stray 0.18 pixels.
+    // The near sphere (about 44 pixels of radius at its nearest: 16 x 8 would stray 1.7) keeps
+    // its mesh; the far ones (about 10 pixels) are cut into 16 slices (8 stacks), which stray
+    // 0.37 pixels (the sphere) and 0.18 (cylinder, cone).
     EXPECT_EQ(adaptiveTriangles, 960u + 2u * 16u * 7u + 4u * 16u + 2u * 16u);
     // Outside the silhouettes the frames agree far inside the ray-tracer comparisons' 1%.
     const double mse = test::relativeMse(adaptive, exact, band);
     std::printf("relative MSE of the adaptive cuts against the builder's meshes: %.2e\n", mse);
     EXPECT_LE(mse, 1e-4);
     EXPECT_GT(mse, 0.0);  // the cuts were drawn
+}
+
+TEST_F(PrimitiveDetailFrame, OnlyPhongShadingDrawsCuts) {
+    // Gouraud and flat shading light the faces themselves, so a coarser cut would show.
+    const scene::RenderScene scene = test::sceneFromText(kDetailScene);
+    for (ShadingMode shading : {ShadingMode::Gouraud, ShadingMode::Flat}) {
+        renderRaster(scene, 320, 240, {.shading = shading, .detailTolerancePixels = 1.0f});
+        EXPECT_EQ(renderer_->trianglesDrawn(), 2u * 960u + 128u + 64u);
+    }
 }
 
 }  // namespace

@@ -4,10 +4,11 @@
 // about 0.35 us whatever its size (setup, and a fragment shader run over every 4x4 block it
 // touches: docs/BENCHMARKS.md). GpuScene therefore also uploads coarser cuts of the same
 // primitive (the slices and stacks halved, down to kMinDetailSlices), and the Renderer draws,
-// per shape and frame, the coarsest cut whose polygon stays within a tolerance (pixels) of the
-// exact outline: the sagitta r (1 - cos(theta / 2)) of the circle of r pixels that the
-// primitive's radius projects to at its nearest point, theta the largest angle between
-// neighbouring vertices (2 pi / slices around the axis, pi / stacks pole to pole). The normals
+// per shape and frame (Phong shading only: Gouraud and flat shading would show the coarser
+// faces in their lighting), the coarsest cut whose polygon stays within a tolerance (pixels) of
+// the exact outline: r (1 - cos rho) for the r pixels the primitive's radius projects to at its
+// nearest point (largest axis scale, stretched by perspective off the view axis), rho the
+// angular radius of the cut's largest gap from the exact surface (cutDeviationPixels). The normals
 // and texture coordinates of every cut are the primitive's exact ones at its vertices; a
 // textured shape keeps the builder's mesh all the same (Renderer: a cut moves the texture under
 // the pixels by up to the tolerance, which a detailed texture shows).
@@ -46,12 +47,15 @@ scene::TriangleMesh cutPrimitive(const scene::Solid& solid, const DetailCut& cut
 // Cylinder or Cone solid at the shape's origin, and a mesh that records its slices.
 bool hasDetailCuts(const scene::Solid& solid, const scene::TriangleMesh& mesh);
 
-// Pixels between the cut's polygon and the exact circle of `radiusPixels`.
+// The most pixels by which the cut's outline falls inside the exact one of `radiusPixels`:
+// r (1 - cos(pi / slices)) for a Cylinder or Cone, r (1 - cos(pi / slices) cos(pi / (2 stacks)))
+// for a Sphere, whose triangles span two directions.
 float cutDeviationPixels(float radiusPixels, const DetailCut& cut);
 
 // The radius (object units, about the primitive's axis) in pixels at the nearest point of the
-// object bounds (drawn with worldFromObject: its largest axis scale); nullopt when the bounds
-// reach the near plane (then only the finest cut will do).
+// object bounds (drawn with worldFromObject: a bound on its largest singular value), times the
+// radial stretch of perspective at the bounds' centre (1 / cos of its angle off the view axis);
+// nullopt when the bounds reach the near plane (then only the finest cut will do).
 std::optional<float> projectedRadiusPixels(const ViewSetup& view, const glm::mat4& worldFromObject,
                                            const Bounds& objectBounds, float radius);
 

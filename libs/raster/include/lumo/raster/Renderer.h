@@ -61,11 +61,12 @@ struct FrameSettings {
     // Time each pass (Renderer::passTimings, gl::FinishTimer). Off by default: each pass then
     // waits for the GPU to finish (glFinish), which a display loop would not.
     bool timePasses = false;
-    // Screen-adaptive detail of the curved primitives (PrimitiveDetail.h): each is drawn by the
-    // coarsest of its cuts whose outline stays within this many pixels of the exact one; 0
-    // draws the scene builder's meshes as they are (what comparisons with the ray tracer's
-    // --tessellate mode need).
-    float detailTolerancePixels = 0.5f;
+    // Screen-adaptive detail of the curved primitives (PrimitiveDetail.h), Phong shading only:
+    // each is drawn by the coarsest of its cuts whose outline stays within this many pixels of
+    // the exact one (the builder's own 32 x 16 Sphere strays 0.67 pixels at 70 pixels of
+    // radius, 1 pixel at 104); 0 draws the scene builder's meshes as they are (what comparisons
+    // with the ray tracer's --tessellate mode need).
+    float detailTolerancePixels = 1.0f;
 };
 
 // What each pass of one frame costs (gl::FinishTimer: wall clock and process CPU milliseconds
