@@ -45,7 +45,7 @@ struct RenderCliOptions {
     std::string shading = "phong";
     std::string specular = "blinn";
     std::string ibl = "off";
-    int shOrder = 2;
+    int shOrder = raster::kMatrixShOrder;
     SceneCliOptions sceneOptions;
     std::string frames;  // START:END:STEP, seconds
     ToneMapCliOptions toneMap;

@@ -22,6 +22,7 @@ const int kIblIrradianceAndSpecular = 2;
 #include "shBasis.glsl"
 
 const int kIbl = LUMO_IBL;  // the program variant's ImageBasedLighting
+const int kMatrixShOrder = 2;  // ImageLighting.h: the order kept as three matrices
 uniform mat4 uIrradianceMatrices[3];   // red, green, blue; read at LUMO_SH_ORDER 2
 uniform vec4 uIrradianceSh[kShCount];  // E_lm (RGB) at index l(l+1)+m; read at other orders
 uniform float uPrefilteredMaxLevel;    // levels - 1 of the GGX chain
@@ -47,7 +48,8 @@ vec3 shIrradianceSeries(vec3 n) {
 // E(n) of a unit normal, clamped at 0 (the truncated series rings negative behind small bright
 // sources).
 vec3 shIrradiance(vec3 n) {
-    return max(kShOrder == 2 ? shIrradianceMatrices(n) : shIrradianceSeries(n), vec3(0.0));
+    return max(kShOrder == kMatrixShOrder ? shIrradianceMatrices(n) : shIrradianceSeries(n),
+               vec3(0.0));
 }
 
 float iblRoughness(float shininess) {

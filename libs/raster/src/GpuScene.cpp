@@ -203,10 +203,12 @@ GpuScene::GpuScene(const scene::RenderScene& scene, const GpuSceneOptions& optio
         cutsDecided[m] = true;
         const scene::Solid& solid = scene.solids[std::size_t(shape.solid)];
         if (!hasDetailCuts(solid, scene.meshes[m])) continue;
-        for (const DetailCut& cut : coarserCuts(scene.meshes[m]))
-            meshCuts_[m].push_back(
-                {cut, uploadMesh(cutPrimitive(solid, cut), "mesh " + std::to_string(m) + " cut " +
-                                                               std::to_string(cut.slices))});
+        GpuMeshCuts& cuts = meshCuts_[m];
+        cuts.cuts = coarserCuts(scene.meshes[m]);
+        for (const DetailCut& cut : cuts.cuts)
+            cuts.meshes.push_back(
+                uploadMesh(cutPrimitive(solid, cut),
+                           "mesh " + std::to_string(m) + " cut " + std::to_string(cut.slices)));
     }
     lineSets_.resize(scene.lineSets.size());
     for (std::size_t i = 0; i < scene.lineSets.size(); ++i)

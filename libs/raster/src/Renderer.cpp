@@ -105,18 +105,17 @@ std::vector<const GpuMesh*> meshesToDraw(const GpuScene& gpu, const ViewSetup& v
         if (shape.lines >= 0 || shape.mesh < 0 || !gpu.meshes()[std::size_t(shape.mesh)]) continue;
         const GpuMesh& base = *gpu.meshes()[std::size_t(shape.mesh)];
         out[i] = &base;
-        const std::span<const GpuMeshCut> cuts = gpu.meshCuts(std::size_t(shape.mesh));
+        const GpuMeshCuts& cuts = gpu.meshCuts(std::size_t(shape.mesh));
         // A textured primitive keeps its mesh: a coarser cut moves the texture under the pixels
         // by up to the tolerance, which a detailed texture shows (kings_head.wrl's crown).
-        if (cuts.empty() || !(tolerancePixels > 0.0f) || shape.texture >= 0 || shape.solid < 0)
+        if (cuts.cuts.empty() || !(tolerancePixels > 0.0f) || shape.texture >= 0 || shape.solid < 0)
             continue;
-        std::vector<DetailCut> levels;
-        for (const GpuMeshCut& c : cuts) levels.push_back(c.cut);
         const float radius = scene.solids[std::size_t(shape.solid)].radius;
-        const int chosen = chooseCut(
-            levels, projectedRadiusPixels(view, shape.worldFromObject, base.objectBounds, radius),
-            tolerancePixels);
-        if (chosen >= 0) out[i] = &cuts[std::size_t(chosen)].mesh;
+        const int chosen =
+            chooseCut(cuts.cuts,
+                      projectedRadiusPixels(view, shape.worldFromObject, base.objectBounds, radius),
+                      tolerancePixels);
+        if (chosen >= 0) out[i] = &cuts.meshes[std::size_t(chosen)];
     }
     return out;
 }
@@ -175,7 +174,7 @@ const gl::Program& Renderer::sceneProgram(const SceneVariant& variant, const Fra
     p.setUniform("uFogColour", fog.color);
     p.setUniform("uFogExponential", fog.type == scene::FogType::Exponential ? 1 : 0);
     p.setUniform("uFogRange", fog.visibilityRange);
-    if (imageLighting_ && variant.shOrder == 2) {
+    if (imageLighting_ && variant.shOrder == kMatrixShOrder) {
         for (int c = 0; c < 3; ++c)
             p.setUniform("uIrradianceMatrices[" + std::to_string(c) + "]",
                          imageLighting_->irradianceMatrices()[std::size_t(c)]);
@@ -320,7 +319,7 @@ void Renderer::drawShape(gl::StateCache& cache, const FrameContext& frame, std::
             material.lit ? shapeLightTypes(gpu, shapeIndex) : std::array<int, kGpuLightKinds>{},
         .shOrder = imageLighting_ && frame.settings.ibl != ImageBasedLighting::Off
                        ? imageLighting_->shOrder()
-                       : 2};
+                       : kMatrixShOrder};
     const gl::Program& p = sceneProgram(variant, frame);
     p.setUniform("uWorldFromObject", shape.worldFromObject);
     p.setUniform("uNormalFromObject",

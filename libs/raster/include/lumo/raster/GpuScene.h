@@ -95,10 +95,11 @@ struct GpuSceneOptions {
     float maxAnisotropy = 16.0f;
 };
 
-// A coarser cut of a curved primitive's mesh (PrimitiveDetail.h).
-struct GpuMeshCut {
-    DetailCut cut;
-    GpuMesh mesh;
+// A curved primitive's coarser cuts (PrimitiveDetail.h), finest first: meshes[i] is cut as
+// cuts[i] says (kept apart so that chooseCut reads the cuts as they are, with no copy a frame).
+struct GpuMeshCuts {
+    std::vector<DetailCut> cuts;
+    std::vector<GpuMesh> meshes;
 };
 
 class GpuScene {
@@ -109,7 +110,7 @@ public:
     const std::vector<std::optional<GpuMesh>>& meshes() const { return meshes_; }
     // Mesh i's coarser cuts, finest first, when it is a curved primitive's (hasDetailCuts of
     // the first shape that draws it); empty otherwise.
-    std::span<const GpuMeshCut> meshCuts(std::size_t mesh) const { return meshCuts_[mesh]; }
+    const GpuMeshCuts& meshCuts(std::size_t mesh) const { return meshCuts_[mesh]; }
     const std::vector<std::optional<GpuLineSet>>& lineSets() const { return lineSets_; }
     const std::vector<std::optional<GpuTexture>>& textures() const { return textures_; }
     const gl::Buffer& lights() const { return lights_; }
@@ -137,7 +138,7 @@ public:
 private:
     const scene::RenderScene* scene_;
     std::vector<std::optional<GpuMesh>> meshes_;
-    std::vector<std::vector<GpuMeshCut>> meshCuts_;  // by mesh
+    std::vector<GpuMeshCuts> meshCuts_;  // by mesh
     std::vector<std::optional<GpuLineSet>> lineSets_;
     std::vector<std::optional<GpuTexture>> textures_;
     gl::Buffer lights_;

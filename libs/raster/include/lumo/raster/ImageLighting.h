@@ -26,6 +26,10 @@
 
 namespace lumo::raster {
 
+// The SH order ImageLighting keeps as R&H's three 4x4 matrices (bands l <= 2, 9 coefficients);
+// every other order is a series of coefficients (ImageLightingOptions::shOrder).
+inline constexpr int kMatrixShOrder = 2;
+
 struct ImageLightingOptions {
     // Build the specular part (the GGX chain and the DFG table) that
     // ImageBasedLighting::IrradianceAndSpecular reads; false: the SH irradiance alone (what
@@ -46,7 +50,7 @@ struct ImageLightingOptions {
     // otherwise (order + 1)^2 coefficients summed in the shader, which follow small bright
     // sources more closely (bands l <= 6 come within 3% of the path tracer on the corpus
     // probes, where 9 coefficients miss by up to 6.4%). Throws lumo::Error outside 0..8.
-    int shOrder = 2;
+    int shOrder = kMatrixShOrder;
 };
 
 class ImageLighting {

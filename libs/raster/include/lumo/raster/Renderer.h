@@ -129,7 +129,8 @@ public:
         // light's code unrolled for its kind (lighting.glsl); all -1 for more than
         // kMaxUnrolledLights: a loop over GpuScene's lights buffer.
         std::array<int, kGpuLightKinds> lightsOfType{};
-        int shOrder = 2;  // ImageLighting::shOrder (LUMO_SH_ORDER of ibl.glsl); 2 without ibl
+        // ImageLighting::shOrder (LUMO_SH_ORDER of ibl.glsl); kMatrixShOrder without ibl.
+        int shOrder = kMatrixShOrder;
         auto operator<=>(const SceneVariant&) const = default;
     };
     // Above this many lights a shape's program loops over the lights buffer instead.
